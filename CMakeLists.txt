@@ -1,0 +1,42 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.16)
+project(OMTParam VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OMTPARAM_CORE_ONLY "Build only the VTK-free algorithm core and its tests" OFF)
+option(OMTPARAM_USE_PARAVIEW
+  "Build against ParaView (adds the plugin); OFF builds the VTK module alone against VTK >= 9.1" ON)
+option(BUILD_TESTING "Build the tests" ON)
+
+set(OMTPARAM_SHARED_MESHES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/meshes"
+  CACHE PATH "Folder of real meshes used by the tests and benchmarks (absent: those tests say so)")
+
+# Layout of the build tree: executables in bin/, libraries in lib/.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+
+if(BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
+
+# The algorithm core: pure C++17 on Eigen and CGAL, no VTK.
+add_subdirectory(Filters/Core)
+if(BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()
+
+if(NOT OMTPARAM_CORE_ONLY)
+  include(cmake/OMTParamVTK.cmake)
+endif()
