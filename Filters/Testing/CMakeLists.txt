@@ -1,0 +1,50 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Tests of the VTK adapters, the command-line tool, the Python wrapping and the
+# ParaView plugin.
+include(GoogleTest)
+
+file(GLOB omtparam_filter_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/Test*.cxx")
+add_executable(OMTParamFilterTests ${omtparam_filter_tests})
+target_link_libraries(OMTParamFilterTests PRIVATE
+  OMTParam::Filters OMTParamIO OMTParamTestSupport GTest::gtest GTest::gtest_main)
+# The adapter's private input bridge is tested directly.
+target_include_directories(OMTParamFilterTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+target_compile_definitions(OMTParamFilterTests PRIVATE
+  "OMTPARAM_DATA_BUILD_DIR=\"${OMTPARAM_DATA_BUILD_DIR}\"")
+add_dependencies(OMTParamFilterTests omtparam_data)
+gtest_discover_tests(OMTParamFilterTests
+  TEST_PREFIX "Filters."
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 900)
+
+# The command-line tool: exit codes and messages on good and bad files.
+find_program(OMTPARAM_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT OMTPARAM_SYSTEM_PYTHON)
+  find_program(OMTPARAM_SYSTEM_PYTHON NAMES python3)
+endif()
+add_test(NAME CLI.ExitCodes
+  COMMAND "${OMTPARAM_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestCommandLine.py"
+    "$<TARGET_FILE:omtparam>" "${OMTPARAM_DATA_BUILD_DIR}" "${OMTPARAM_SHARED_MESHES_DIR}")
+set_tests_properties(CLI.ExitCodes PROPERTIES TIMEOUT 900)
+
+# Python wrapping: `import omtparam` from the system interpreter.
+if(OMTPARAM_PYTHON_BUILD_DIR)
+  add_test(NAME Python.ImportAndRun
+    COMMAND "${OMTPARAM_SYSTEM_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPythonWrapping.py"
+      "${OMTPARAM_DATA_BUILD_DIR}")
+  set_tests_properties(Python.ImportAndRun PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${OMTPARAM_PYTHON_BUILD_DIR}" TIMEOUT 300)
+endif()
+
+# ParaView: pvpython loads the plugin and creates both filter proxies.
+if(OMTPARAM_USE_PARAVIEW)
+  find_program(OMTPARAM_PVPYTHON NAMES pvpython)
+  if(OMTPARAM_PVPYTHON)
+    add_test(NAME ParaView.LoadPlugin
+      COMMAND "${OMTPARAM_PVPYTHON}" --force-offscreen-rendering
+        "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestParaViewPlugin.py"
+        "${OMTPARAM_PLUGIN_BUILD_DIR}/OMTParam.so" "${OMTPARAM_DATA_BUILD_DIR}")
+    set_tests_properties(ParaView.LoadPlugin PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${OMTPARAM_PYTHON_BUILD_DIR}" TIMEOUT 300)
+  endif()
+endif()

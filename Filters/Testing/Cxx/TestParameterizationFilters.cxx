@@ -1,0 +1,294 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Behaviour of the two VTK filters that does not depend on the solvers:
+// validation, empty output and status on bad input, the input left
+// untouched, polygons triangulated, boundary labels, properties.
+#include "MeshFileIO.h"
+#include "SyntheticMeshes.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCommand.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkOMTAreaPreserving.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkRicciFlowCircleDomain.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+namespace syn = omtparam::synthetic;
+
+/// Counts the warnings and errors a filter reports (and keeps them off the console).
+class MessageCounter : public vtkCommand
+{
+public:
+  static MessageCounter* New() { return new MessageCounter; }
+  void Execute(vtkObject*, unsigned long event, void* callData) override
+  {
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings)
+      .push_back(callData ? static_cast<const char*>(callData) : "");
+  }
+  std::vector<std::string> Errors, Warnings;
+};
+
+/// A checksum of the points and connectivity, to prove the input is not modified.
+double Checksum(vtkPolyData* surface)
+{
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    surface->GetPoint(i, p);
+    for (int k = 0; k < 3; ++k)
+    {
+      // NaN (a defect under test) must compare equal to itself.
+      sum += (i + 1) * (k + 1) * (std::isfinite(p[k]) ? p[k] : 12345.0);
+    }
+  }
+  auto it = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
+  vtkIdType c = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      sum += (c + 1) * (k + 1) * ids[k];
+    }
+  }
+  return sum;
+}
+
+template <typename Filter>
+void ExpectRejected(vtkPolyData* input, int expectedStatus, const char* mustMention)
+{
+  const double before = Checksum(input);
+  const vtkMTimeType mtime = input->GetMTime();
+  vtkNew<Filter> filter;
+  vtkNew<MessageCounter> messages;
+  filter->AddObserver(vtkCommand::ErrorEvent, messages);
+  filter->AddObserver(vtkCommand::WarningEvent, messages);
+  filter->SetInputData(input);
+  filter->Update();
+  EXPECT_EQ(filter->GetStatus(), expectedStatus) << filter->GetStatusMessage();
+  EXPECT_TRUE(filter->GetStatusIsInputDefect());
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
+  ASSERT_EQ(messages->Errors.size(), 1u);
+  const std::string message = filter->GetStatusMessage();
+  EXPECT_EQ(message.find('\n'), std::string::npos);
+  EXPECT_NE(message.find(mustMention), std::string::npos) << message;
+  EXPECT_EQ(Checksum(input), before);
+  EXPECT_EQ(input->GetMTime(), mtime);
+}
+
+TEST(ParameterizationFilters, RejectBadInputWithOneLineAndEmptyOutput)
+{
+  using F = vtkParameterizationFilter;
+  struct Case
+  {
+    omtparam::TriangleMesh Mesh;
+    int Status;
+    const char* Mentions;
+  };
+  omtparam::TriangleMesh flipped = syn::MakeDisk(8);
+  syn::FlipFaces(flipped, { 3 });
+  const std::vector<Case> cases = {
+    { syn::MakeIcosphere(2), F::StatusNoBoundary, "closed" },
+    { syn::MakeTorus(2.0, 0.5, 24, 12), F::StatusNoBoundary, "genus 1" },
+    { syn::MakeTwoDisjointDisks(5), F::StatusMultipleComponents, "vtkConnectivityFilter" },
+    { syn::MakeNonManifoldFan(), F::StatusNonManifoldEdges, "1 " },
+    { syn::MakePinchedDisks(5), F::StatusNonManifoldVertices, "1 " },
+    { flipped, F::StatusInconsistentOrientation, "vtkPolyDataNormals" },
+  };
+  for (const Case& c : cases)
+  {
+    auto input = omtparam_io::ToPolyData(c.Mesh);
+    ExpectRejected<vtkRicciFlowCircleDomain>(input, c.Status, c.Mentions);
+    ExpectRejected<vtkOMTAreaPreserving>(input, c.Status, c.Mentions);
+  }
+}
+
+TEST(ParameterizationFilters, RejectEmptyAndNonFiniteInput)
+{
+  vtkNew<vtkPolyData> empty;
+  ExpectRejected<vtkRicciFlowCircleDomain>(
+    empty, vtkParameterizationFilter::StatusEmptyInput, "no triangles");
+
+  auto nan = omtparam_io::ToPolyData(syn::MakeDisk(6));
+  nan->GetPoints()->SetPoint(4, std::nan(""), 0.0, 0.0);
+  ExpectRejected<vtkRicciFlowCircleDomain>(
+    nan, vtkParameterizationFilter::StatusNonFiniteCoordinates, "1 ");
+}
+
+TEST(ParameterizationFilters, PassThroughKeepsPointsAndLabelsLoops)
+{
+  // An annulus: the outer circle (longer) is the exterior loop 0, the inner one is loop 1.
+  auto input = omtparam_io::ToPolyData(syn::MakeAnnulus(0.4, 1.0, 6, 48));
+  vtkNew<vtkRicciFlowCircleDomain> filter;
+  vtkNew<MessageCounter> messages;
+  filter->AddObserver(vtkCommand::WarningEvent, messages);
+  filter->SetInputData(input);
+  filter->Update();
+  ASSERT_EQ(filter->GetStatus(), vtkParameterizationFilter::StatusOk) << filter->GetStatusMessage();
+  vtkPolyData* output = filter->GetOutput();
+  ASSERT_EQ(output->GetNumberOfPoints(), input->GetNumberOfPoints());
+  EXPECT_EQ(output->GetNumberOfCells(), input->GetNumberOfCells());
+  auto* labels = vtkIntArray::SafeDownCast(output->GetPointData()->GetArray("BoundaryLoop"));
+  ASSERT_TRUE(labels);
+  int counts[3] = { 0, 0, 0 }; // interior, exterior, inner
+  for (vtkIdType i = 0; i < output->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    output->GetPoint(i, p);
+    const double r = std::hypot(p[0], p[1]);
+    const int label = labels->GetValue(i);
+    ASSERT_GE(label, -1);
+    ASSERT_LE(label, 1);
+    counts[label + 1]++;
+    if (label == 0)
+    {
+      EXPECT_NEAR(r, 1.0, 1e-12);
+    }
+    if (label == 1)
+    {
+      EXPECT_NEAR(r, 0.4, 1e-12);
+    }
+  }
+  EXPECT_EQ(counts[1], 48);
+  EXPECT_EQ(counts[2], 48);
+  // No placeholder texture coordinates while the solver is not there.
+  EXPECT_EQ(output->GetPointData()->GetTCoords(), nullptr);
+}
+
+TEST(ParameterizationFilters, TriangulatesPolygonsWithAWarning)
+{
+  // A 3 x 3 grid of quads (a disk): 9 quads become 18 triangles.
+  vtkNew<vtkPoints> points;
+  for (int j = 0; j <= 3; ++j)
+  {
+    for (int i = 0; i <= 3; ++i)
+    {
+      points->InsertNextPoint(i, j, 0.0);
+    }
+  }
+  vtkNew<vtkCellArray> quads;
+  for (int j = 0; j < 3; ++j)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType a = 4 * j + i;
+      const vtkIdType ids[4] = { a, a + 1, a + 5, a + 4 };
+      quads->InsertNextCell(4, ids);
+    }
+  }
+  vtkNew<vtkPolyData> input;
+  input->SetPoints(points);
+  input->SetPolys(quads);
+  vtkNew<vtkRicciFlowCircleDomain> filter;
+  vtkNew<MessageCounter> messages;
+  filter->AddObserver(vtkCommand::WarningEvent, messages);
+  filter->SetInputData(input);
+  filter->Update();
+  ASSERT_EQ(filter->GetStatus(), vtkParameterizationFilter::StatusOk) << filter->GetStatusMessage();
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPolys(), 18);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 16);
+  bool warned = false;
+  for (const auto& w : messages->Warnings)
+  {
+    warned = warned || w.find("9 polygons") != std::string::npos;
+  }
+  EXPECT_TRUE(warned);
+  EXPECT_EQ(input->GetNumberOfPolys(), 9); // the input keeps its quads
+}
+
+TEST(ParameterizationFilters, ExteriorBoundaryOutOfRangeIsAnError)
+{
+  auto input = omtparam_io::ToPolyData(syn::MakeAnnulus(0.4, 1.0, 4, 32));
+  vtkNew<vtkRicciFlowCircleDomain> filter;
+  vtkNew<MessageCounter> messages;
+  filter->AddObserver(vtkCommand::ErrorEvent, messages);
+  filter->SetInputData(input);
+  filter->SetExteriorBoundary(5);
+  filter->Update();
+  EXPECT_EQ(filter->GetStatus(), vtkParameterizationFilter::StatusInvalidParameter);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+
+  // Each loop can be chosen as the exterior one: one choice labels the outer
+  // circle 0, the other the inner circle.
+  std::vector<double> exteriorRadii;
+  for (int choice = 0; choice < 2; ++choice)
+  {
+    filter->SetExteriorBoundary(choice);
+    filter->Update();
+    ASSERT_EQ(filter->GetStatus(), vtkParameterizationFilter::StatusOk);
+    vtkPolyData* output = filter->GetOutput();
+    auto* labels = vtkIntArray::SafeDownCast(output->GetPointData()->GetArray("BoundaryLoop"));
+    ASSERT_TRUE(labels);
+    double radius = -1.0;
+    for (vtkIdType i = 0; i < output->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      output->GetPoint(i, p);
+      if (labels->GetValue(i) == 0)
+      {
+        if (radius < 0)
+        {
+          radius = std::hypot(p[0], p[1]);
+        }
+        EXPECT_NEAR(std::hypot(p[0], p[1]), radius, 1e-12);
+      }
+    }
+    exteriorRadii.push_back(radius);
+  }
+  std::sort(exteriorRadii.begin(), exteriorRadii.end());
+  EXPECT_NEAR(exteriorRadii[0], 0.4, 1e-12);
+  EXPECT_NEAR(exteriorRadii[1], 1.0, 1e-12);
+}
+
+TEST(ParameterizationFilters, PropertiesAreClampedAndPrinted)
+{
+  vtkNew<vtkRicciFlowCircleDomain> ricci;
+  ricci->SetScheme(7);
+  EXPECT_EQ(ricci->GetScheme(), vtkRicciFlowCircleDomain::VERTEX_SCALING);
+  ricci->SetCurvatureTolerance(-1.0);
+  EXPECT_DOUBLE_EQ(ricci->GetCurvatureTolerance(), 1e-14);
+  ricci->SetExteriorBoundary(-5);
+  EXPECT_EQ(ricci->GetExteriorBoundary(), -1);
+  std::ostringstream printed;
+  ricci->Print(printed);
+  for (const char* name :
+    { "Scheme", "CurvatureTolerance", "RoundnessTolerance", "MaximumIterations", "ExteriorBoundary",
+      "OutputFlattened", "TCoordsArrayName", "ConformalFactorArrayName", "BoundaryLoopArrayName",
+      "AreaDistortionArrayName", "AngleDistortionArrayName" })
+  {
+    EXPECT_NE(printed.str().find(name), std::string::npos) << name;
+  }
+
+  vtkNew<vtkOMTAreaPreserving> omt;
+  omt->SetHoleScale(2, 3.0);
+  EXPECT_EQ(omt->GetNumberOfHoleScales(), 3);
+  EXPECT_DOUBLE_EQ(omt->GetHoleScale(0), 1.0);
+  EXPECT_DOUBLE_EQ(omt->GetHoleScale(2), 3.0);
+  omt->SetHoleAreaScale(0.0);
+  EXPECT_DOUBLE_EQ(omt->GetHoleAreaScale(), 1e-6);
+  std::ostringstream printedOmt;
+  omt->Print(printedOmt);
+  for (const char* name : { "Tolerance", "MaximumIterations", "HoleAreaScale", "HoleScales",
+         "UseImportanceArray", "ConformalTCoordsArrayName" })
+  {
+    EXPECT_NE(printedOmt.str().find(name), std::string::npos) << name;
+  }
+}
+} // namespace
