@@ -18,7 +18,8 @@ message(STATUS "OMTParam: VTK ${VTK_VERSION}${ParaView_VERSION_STRING}")
 
 # RPATHs so that the plugin, the Python module and the CLI find libOMTParamFilters
 # both in the build tree and after `cmake --install`.
-set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../..")
+set(CMAKE_INSTALL_RPATH
+  "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../..;$ORIGIN/../../..")
 
 set(omtparam_python_destination "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
 

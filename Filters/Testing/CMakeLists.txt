@@ -48,3 +48,19 @@ if(OMTPARAM_USE_PARAVIEW)
       ENVIRONMENT "PYTHONPATH=${OMTPARAM_PYTHON_BUILD_DIR}" TIMEOUT 300)
   endif()
 endif()
+
+# `cmake --install` gives a usable Python package and plugin: install into a
+# scratch prefix and run the Python and pvpython tests from there.
+if(OMTPARAM_PYTHON_BUILD_DIR AND OMTPARAM_USE_PARAVIEW AND OMTPARAM_PVPYTHON)
+  add_test(NAME Install.PythonAndPlugin
+    COMMAND "${CMAKE_COMMAND}"
+      "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+      "-DPREFIX=${CMAKE_BINARY_DIR}/Testing/install-prefix"
+      "-DPYTHON=${OMTPARAM_SYSTEM_PYTHON}"
+      "-DPVPYTHON=${OMTPARAM_PVPYTHON}"
+      "-DTEST_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Python"
+      "-DDATA_DIR=${OMTPARAM_DATA_BUILD_DIR}"
+      "-DLIBDIR=${CMAKE_INSTALL_LIBDIR}"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/TestInstall.cmake")
+  set_tests_properties(Install.PythonAndPlugin PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
+endif()
