@@ -15,12 +15,11 @@ endforeach()
 if(TARGET VTK::RenderingOpenGL2 AND TARGET VTK::IOImage)
   target_link_libraries(OMTParamIO PUBLIC ${omtparam_rendering_modules})
   target_compile_definitions(OMTParamIO PRIVATE OMTPARAM_HAVE_RENDERING=1)
+  # The object factories (OpenGL, FreeType text) register where the rendering code is.
+  vtk_module_autoinit(TARGETS OMTParamIO MODULES ${omtparam_rendering_modules})
 endif()
 
 # The command-line tool: omtparam INPUT [-o OUT.vtp] [--report R.json] ...
 add_executable(omtparam omtparam.cxx)
 target_link_libraries(omtparam PRIVATE OMTParam::Filters OMTParamIO)
-if(omtparam_rendering_modules)
-  vtk_module_autoinit(TARGETS omtparam MODULES ${omtparam_rendering_modules})
-endif()
 install(TARGETS omtparam RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

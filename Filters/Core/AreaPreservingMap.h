@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stage 2 of the method as a mesh map (paper §3.2; DESIGN.md "Stage 2"): the
+// circle-domain image of a poly-annulus is turned into an area-preserving
+// parameterization by semi-discrete optimal mass transport on the unit disk.
+//
+// Targets. One Dirac mass per vertex k at its conformal position phi(v_k) with
+// mass a * mu_k * importance_k (mu_k = a third of the 3-D area of the faces
+// around v_k), one per hole i at its centre p_i with mass b * nu_i * scale_i
+// (nu_i = pi r_i^2). Default constants: b = 1, i.e. every hole keeps the share
+// of the disk it has in the circle domain (times its scale), and a
+// normalises the total to pi. The holes are not part of the surface, so no
+// 3-D area can tell their size; the circle domain is the only intrinsic
+// reference, and keeping it leaves the hole sizes exactly where the user sets
+// them with the scales (scale 2 = twice the conformal hole area).
+//
+// Map. Interior vertices go to the centroids of their cells (paper). Exterior
+// boundary vertices go to the midpoint of the arc of the unit circle that
+// their cell owns (radial projection of the centroid if the cell misses the
+// circle), so they lie exactly on the unit circle; inner boundary vertices go
+// to the midpoint of the power edge their cell shares with the hole's cell,
+// so the hole's cell becomes the hole. See the .cxx for the treatment of
+// inverted faces.
+#ifndef OMTParam_Core_AreaPreservingMap_h
+#define OMTParam_Core_AreaPreservingMap_h
+
+#include "OMTStatus.h"
+#include "SemiDiscreteOMT.h"
+#include "TriangleMesh.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace omtparam
+{
+
+struct AreaPreservingResult
+{
+  /// Area-preserving parameterization in the closed unit disk.
+  ///   #V by 2
+  Eigen::MatrixXd UV;
+  /// Per face (2-D area / total 2-D area) / (3-D area / total 3-D area); 1 = preserved.
+  ///   #F
+  Eigen::VectorXd AreaRatio;
+  double AreaRatioMin = 0.0;
+  double AreaRatioMax = 0.0;
+  double AreaRatioMean = 0.0;
+  double AreaRatioStd = 0.0;
+  /// Fraction of the faces whose area ratio lies in [0.9, 1.1].
+  double FractionWithin10Percent = 0.0;
+  /// Faces with non-positive signed 2-D area.
+  int InvertedFaces = 0;
+  /// Vertices moved by the fold-over repair (see the .cxx); 0 on well-behaved input.
+  int RepairedVertices = 0;
+  /// The constants of the target measure (see the header comment).
+  double VertexMassScale = 0.0; // a
+  double HoleMassScale = 1.0;   // b
+  /// Target areas of the cells: #V vertex cells then one per hole.
+  Eigen::VectorXd TargetAreas;
+  /// Area enclosed by each inner loop in UV, in input order with the exterior loop skipped.
+  std::vector<double> HoleAreas;
+  /// Newton steps, final max relative cell-area error and seconds of the OMT solve.
+  int Iterations = 0;
+  double MaxRelativeAreaError = 0.0;
+  double SolverSeconds = 0.0;
+  /// Seconds of the whole map (targets, solve, placement, statistics).
+  double Seconds = 0.0;
+};
+
+/// Area-preserving map of a poly-annulus from its circle-domain map.
+///   mesh3d  #V by 3 positions, #F by 3 counter-clockwise faces; every vertex referenced
+///   conformalUV  #V by 2 circle-domain positions (exterior loop on the unit circle)
+///   loops  boundary loops (ordered vertex lists), e.g. MeshTopology::BoundaryLoops()
+///   exteriorLoop  index into loops of the loop on the unit circle
+///   holeCenters, holeRadii  circles of the inner loops, in loop order with the exterior skipped
+///   vertexImportance  #V positive factors of the vertex masses, or empty (all 1)
+///   holeScales  one positive factor of the hole mass per inner loop, or empty (all 1)
+///   options  OMT tolerance, iteration limit, threads, progress
+///   result  output; see AreaPreservingResult
+///   correctCentroidBias  true: remove the discretisation bias of the centroid
+///         rule measured on a reference problem (see the .cxx); false: the
+///         paper's plain centroid rule
+/// Returns Ok or the failure of the OMT solve (NotConverged states the residual),
+/// InvalidParameter for inconsistent arguments (including holes that would
+/// cover the whole disk).
+Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixXd& conformalUV,
+  const std::vector<std::vector<int>>& loops, int exteriorLoop,
+  const std::vector<Eigen::Vector2d>& holeCenters, const std::vector<double>& holeRadii,
+  const Eigen::VectorXd& vertexImportance, const std::vector<double>& holeScales,
+  const OMTOptions& options, AreaPreservingResult* result, bool correctCentroidBias = true);
+
+/// Per-face area ratio (2-D area / total 2-D area) / (3-D area / total 3-D area)
+/// and its statistics, as reported in AreaPreservingResult.
+///   V  #V by 2 or 3 reference positions, UV  #V by 2 map, F  #F by 3
+void ComputeAreaRatioStatistics(const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV,
+  const Eigen::MatrixXi& F, AreaPreservingResult* result);
+
+} // namespace omtparam
+
+#endif

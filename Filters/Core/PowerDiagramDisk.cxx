@@ -1,0 +1,472 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "PowerDiagramDisk.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Regular_triangulation_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace omtparam
+{
+
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel,
+  CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
+using FaceBase = CGAL::Triangulation_face_base_with_info_2<int, Kernel,
+  CGAL::Regular_triangulation_face_base_2<Kernel>>;
+using DataStructure = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
+using RegularTriangulation = CGAL::Regular_triangulation_2<Kernel, DataStructure>;
+using WeightedPoint = RegularTriangulation::Weighted_point;
+using BarePoint = Kernel::Point_2;
+
+constexpr double Pi = 3.14159265358979323846;
+constexpr double TwoPi = 2.0 * Pi;
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+/// Runs body(begin, end) over [0, n) split into contiguous chunks, one per thread.
+template <class Body>
+void ParallelFor(std::size_t n, int numberOfThreads, const Body& body)
+{
+  std::size_t threads = numberOfThreads > 0
+    ? static_cast<std::size_t>(numberOfThreads)
+    : std::max<std::size_t>(1, std::thread::hardware_concurrency());
+  // Small jobs are not worth a thread.
+  threads = std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 20000));
+  if (threads <= 1)
+  {
+    body(std::size_t(0), n);
+    return;
+  }
+  std::vector<std::thread> pool;
+  const std::size_t chunk = (n + threads - 1) / threads;
+  for (std::size_t t = 0; t < threads; ++t)
+  {
+    const std::size_t begin = t * chunk;
+    const std::size_t end = std::min(n, begin + chunk);
+    if (begin < end)
+    {
+      pool.emplace_back([&body, begin, end]() { body(begin, end); });
+    }
+  }
+  for (auto& thread : pool)
+  {
+    thread.join();
+  }
+}
+
+/// A power edge between cells A and B: the part of the line
+/// { x : n.x = C } (n the unit vector from y_A to y_B; cell A is n.x <= C)
+/// between the power centres of its two faces, clipped by the disk. Along the
+/// direction d = perp(n) (counter-clockwise around A) the line is x = C n + t d.
+struct PowerEdge
+{
+  int A = -1;
+  int B = -1;
+  int LeftFace = -1;  // face on the d side (t upper bound), -1 = infinite
+  int RightFace = -1; // face on the -d side (t lower bound), -1 = infinite
+  double Nx = 0.0;
+  double Ny = 0.0;
+  double C = 0.0;
+  double T0 = 0.0; // clipped parameter range; empty when T1 <= T0
+  double T1 = 0.0;
+  bool StartOnCircle = false;
+  bool EndOnCircle = false;
+
+  double Length() const { return this->T1 > this->T0 ? this->T1 - this->T0 : 0.0; }
+};
+
+/// theta - sin(theta) without cancellation for small angles.
+inline double ThetaMinusSin(double theta)
+{
+  if (theta < 1e-2)
+  {
+    const double t2 = theta * theta;
+    return theta * t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0)));
+  }
+  return theta - std::sin(theta);
+}
+
+/// Accumulates area and first moment (about the site) of a clipped cell.
+struct CellIntegrals
+{
+  double Area = 0.0;
+  double Mx = 0.0;
+  double My = 0.0;
+
+  /// Oriented segment p -> q, coordinates relative to the site.
+  void AddSegment(double px, double py, double qx, double qy)
+  {
+    const double cross = px * qy - py * qx;
+    this->Area += 0.5 * cross;
+    this->Mx += (px + qx) * cross / 6.0;
+    this->My += (py + qy) * cross / 6.0;
+  }
+
+  /// Counter-clockwise arc of the unit circle from angle a to b (b >= a),
+  /// site at (sx, sy): its chord plus the circular segment between chord and arc.
+  void AddArc(double a, double b, double sx, double sy)
+  {
+    const double theta = b - a;
+    this->AddSegment(std::cos(a) - sx, std::sin(a) - sy, std::cos(b) - sx, std::sin(b) - sy);
+    const double segmentArea = 0.5 * ThetaMinusSin(theta);
+    const double half = std::sin(0.5 * theta);
+    const double moment = 2.0 / 3.0 * half * half * half; // |first moment| about the origin
+    const double mid = 0.5 * (a + b);
+    this->Area += segmentArea;
+    this->Mx += moment * std::cos(mid) - segmentArea * sx;
+    this->My += moment * std::sin(mid) - segmentArea * sy;
+  }
+};
+
+using Interval = std::pair<double, double>;
+
+/// Intersects a set of disjoint angular intervals within [0, 2 pi] with the
+/// counter-clockwise arc [start, start + length] (start in [0, 2 pi)).
+void IntersectArcs(
+  std::vector<Interval>& set, double start, double length, std::vector<Interval>& scratch)
+{
+  Interval pieces[2];
+  int numberOfPieces = 0;
+  pieces[numberOfPieces++] = Interval(start, std::min(start + length, TwoPi));
+  if (start + length > TwoPi)
+  {
+    pieces[numberOfPieces++] = Interval(0.0, start + length - TwoPi);
+  }
+  scratch.clear();
+  for (const Interval& s : set)
+  {
+    for (int k = 0; k < numberOfPieces; ++k)
+    {
+      const double lo = std::max(s.first, pieces[k].first);
+      const double hi = std::min(s.second, pieces[k].second);
+      if (hi > lo)
+      {
+        scratch.emplace_back(lo, hi);
+      }
+    }
+  }
+  set.swap(scratch);
+}
+
+inline double NormalizeAngle(double angle)
+{
+  angle = std::fmod(angle, TwoPi);
+  if (angle < 0.0)
+  {
+    angle += TwoPi;
+  }
+  return angle >= TwoPi ? 0.0 : angle;
+}
+} // namespace
+
+Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
+  DiskPowerDiagram* diagram, int numberOfThreads)
+{
+  if (diagram == nullptr)
+  {
+    return Status(StatusCode::InvalidParameter, "ComputeDiskPowerDiagram: null output");
+  }
+  const Eigen::Index n = sites.rows();
+  if (sites.cols() != 2 || weights.size() != n)
+  {
+    return Status(StatusCode::InvalidParameter,
+      "ComputeDiskPowerDiagram: expected #S by 2 sites and #S weights");
+  }
+  if (!sites.allFinite() || !weights.allFinite())
+  {
+    return Status(
+      StatusCode::InvalidParameter, "ComputeDiskPowerDiagram: non-finite site position or weight");
+  }
+
+  diagram->CellAreas = Eigen::VectorXd::Zero(n);
+  diagram->CellCentroids = sites;
+  diagram->ArcAngles = Eigen::VectorXd::Zero(n);
+  diagram->ArcMidpoints = Eigen::MatrixXd::Zero(n, 2);
+  diagram->Edges.resize(0, 2);
+  diagram->EdgeLengths.resize(0);
+  diagram->EdgeEndpoints.resize(0, 4);
+  diagram->NumberOfHiddenSites = static_cast<int>(n);
+  if (n == 0)
+  {
+    return Status::Success();
+  }
+
+  // 1. Regular triangulation (spatially sorted insertion).
+  std::vector<std::pair<WeightedPoint, int>> input;
+  input.reserve(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    input.emplace_back(
+      WeightedPoint(BarePoint(sites(i, 0), sites(i, 1)), weights(i)), static_cast<int>(i));
+  }
+  RegularTriangulation rt;
+  rt.insert(input.begin(), input.end());
+  std::vector<std::pair<WeightedPoint, int>>().swap(input);
+
+  const double* X = sites.data();
+  const double* Y = sites.data() + n;
+  const double* W = weights.data();
+
+  std::vector<int> visibleSites;
+  visibleSites.reserve(rt.number_of_vertices());
+  for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v)
+  {
+    visibleSites.push_back(v->info());
+  }
+  diagram->NumberOfHiddenSites =
+    static_cast<int>(n - static_cast<Eigen::Index>(visibleSites.size()));
+
+  // 2. Faces and their power centres; power edges between visible sites.
+  std::vector<std::array<int, 3>> faces;
+  std::vector<PowerEdge> edges;
+  if (rt.dimension() == 2)
+  {
+    for (auto f = rt.all_faces_begin(); f != rt.all_faces_end(); ++f)
+    {
+      f->info() = -1;
+    }
+    faces.reserve(rt.number_of_faces());
+    for (auto f = rt.finite_faces_begin(); f != rt.finite_faces_end(); ++f)
+    {
+      f->info() = static_cast<int>(faces.size());
+      faces.push_back({ f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info() });
+    }
+    edges.reserve(faces.size() * 3 / 2 + visibleSites.size());
+    for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e)
+    {
+      const auto f = e->first;
+      const int k = e->second;
+      PowerEdge edge;
+      // f lies to the left of vertex(ccw(k)) -> vertex(cw(k)).
+      edge.A = f->vertex(RegularTriangulation::ccw(k))->info();
+      edge.B = f->vertex(RegularTriangulation::cw(k))->info();
+      edge.LeftFace = rt.is_infinite(f) ? -1 : f->info();
+      const auto g = f->neighbor(k);
+      edge.RightFace = rt.is_infinite(g) ? -1 : g->info();
+      edges.push_back(edge);
+    }
+  }
+  else if (rt.dimension() == 1)
+  {
+    // Collinear visible sites: consecutive ones along the line share a full line.
+    const int first = visibleSites[0];
+    double dx = 0.0, dy = 0.0;
+    for (int s : visibleSites)
+    {
+      const double ex = X[s] - X[first], ey = Y[s] - Y[first];
+      if (ex * ex + ey * ey > dx * dx + dy * dy)
+      {
+        dx = ex;
+        dy = ey;
+      }
+    }
+    std::vector<int> order = visibleSites;
+    std::sort(order.begin(), order.end(),
+      [&](int a, int b) { return X[a] * dx + Y[a] * dy < X[b] * dx + Y[b] * dy; });
+    for (std::size_t k = 0; k + 1 < order.size(); ++k)
+    {
+      PowerEdge edge;
+      edge.A = order[k];
+      edge.B = order[k + 1];
+      edges.push_back(edge);
+    }
+  }
+
+  std::vector<double> centres(2 * faces.size());
+  ParallelFor(faces.size(), numberOfThreads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t f = begin; f < end; ++f)
+      {
+        // Relative to corner a: z.e_b = (|e_b|^2 + w_a - w_b) / 2, same for c.
+        const int a = faces[f][0], b = faces[f][1], c = faces[f][2];
+        const double bx = X[b] - X[a], by = Y[b] - Y[a];
+        const double cx = X[c] - X[a], cy = Y[c] - Y[a];
+        const double rb = 0.5 * (bx * bx + by * by + W[a] - W[b]);
+        const double rc = 0.5 * (cx * cx + cy * cy + W[a] - W[c]);
+        const double det = bx * cy - by * cx;
+        centres[2 * f] = X[a] + (rb * cy - rc * by) / det;
+        centres[2 * f + 1] = Y[a] + (rc * bx - rb * cx) / det;
+      }
+    });
+
+  ParallelFor(edges.size(), numberOfThreads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        PowerEdge& e = edges[k];
+        const double ex = X[e.B] - X[e.A], ey = Y[e.B] - Y[e.A];
+        const double length = std::sqrt(ex * ex + ey * ey);
+        e.Nx = ex / length;
+        e.Ny = ey / length;
+        // Cell A: (x - y_A).n <= (L^2 + w_A - w_B) / (2 L).
+        e.C = e.Nx * X[e.A] + e.Ny * Y[e.A] + 0.5 * (length + (W[e.A] - W[e.B]) / length);
+        const double dx = -e.Ny, dy = e.Nx;
+        double tLow = -Infinity, tHigh = Infinity;
+        if (e.RightFace >= 0)
+        {
+          tLow = dx * centres[2 * e.RightFace] + dy * centres[2 * e.RightFace + 1];
+        }
+        if (e.LeftFace >= 0)
+        {
+          tHigh = dx * centres[2 * e.LeftFace] + dy * centres[2 * e.LeftFace + 1];
+        }
+        e.T0 = e.T1 = 0.0;
+        if (std::abs(e.C) >= 1.0)
+        {
+          continue;
+        }
+        const double s = std::sqrt((1.0 - e.C) * (1.0 + e.C));
+        e.StartOnCircle = -s >= tLow;
+        e.EndOnCircle = s <= tHigh;
+        e.T0 = std::max(-s, tLow);
+        e.T1 = std::min(s, tHigh);
+      }
+    });
+
+  // 3. Cells: CSR incidence of edges, then the clipped boundary of each cell.
+  std::vector<int> offsets(static_cast<std::size_t>(n) + 1, 0);
+  for (const PowerEdge& e : edges)
+  {
+    ++offsets[e.A + 1];
+    ++offsets[e.B + 1];
+  }
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    offsets[i + 1] += offsets[i];
+  }
+  std::vector<int> incidence(static_cast<std::size_t>(offsets[n]));
+  {
+    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t k = 0; k < edges.size(); ++k)
+    {
+      incidence[fill[edges[k].A]++] = static_cast<int>(k);
+      incidence[fill[edges[k].B]++] = static_cast<int>(k);
+    }
+  }
+
+  double* areas = diagram->CellAreas.data();
+  ParallelFor(visibleSites.size(), numberOfThreads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      std::vector<Interval> arcs, scratch;
+      for (std::size_t v = begin; v < end; ++v)
+      {
+        const int i = visibleSites[v];
+        const double sx = X[i], sy = Y[i];
+        CellIntegrals cell;
+        bool touchesCircle = false;
+        bool anySegment = false;
+        for (int p = offsets[i]; p < offsets[i + 1]; ++p)
+        {
+          const PowerEdge& e = edges[incidence[p]];
+          if (e.T1 <= e.T0)
+          {
+            continue;
+          }
+          anySegment = true;
+          touchesCircle = touchesCircle || e.StartOnCircle || e.EndOnCircle;
+          const double dx = -e.Ny, dy = e.Nx;
+          const double px = e.C * e.Nx + e.T0 * dx - sx, py = e.C * e.Ny + e.T0 * dy - sy;
+          const double qx = e.C * e.Nx + e.T1 * dx - sx, qy = e.C * e.Ny + e.T1 * dy - sy;
+          if (e.A == i)
+          {
+            cell.AddSegment(px, py, qx, qy);
+          }
+          else
+          {
+            cell.AddSegment(qx, qy, px, py);
+          }
+        }
+        if (touchesCircle || !anySegment)
+        {
+          // The circle inside the cell: intersection of the arcs its half-planes keep.
+          arcs.assign(1, Interval(0.0, TwoPi));
+          for (int p = offsets[i]; p < offsets[i + 1] && !arcs.empty(); ++p)
+          {
+            const PowerEdge& e = edges[incidence[p]];
+            // Half-plane m.x <= c with m the outward normal of cell i.
+            const double sign = e.A == i ? 1.0 : -1.0;
+            const double c = sign * e.C;
+            if (c >= 1.0)
+            {
+              continue;
+            }
+            if (c <= -1.0)
+            {
+              arcs.clear();
+              break;
+            }
+            const double phi = std::atan2(sign * e.Ny, sign * e.Nx);
+            const double alpha = std::acos(c);
+            IntersectArcs(arcs, NormalizeAngle(phi + alpha), TwoPi - 2.0 * alpha, scratch);
+          }
+          double arcAngle = 0.0, ux = 0.0, uy = 0.0;
+          for (const Interval& arc : arcs)
+          {
+            cell.AddArc(arc.first, arc.second, sx, sy);
+            const double theta = arc.second - arc.first;
+            const double chord = 2.0 * std::sin(0.5 * theta);
+            const double mid = 0.5 * (arc.first + arc.second);
+            arcAngle += theta;
+            ux += chord * std::cos(mid);
+            uy += chord * std::sin(mid);
+          }
+          diagram->ArcAngles(i) = arcAngle;
+          const double norm = std::sqrt(ux * ux + uy * uy);
+          if (arcAngle > 0.0 && norm > 0.0)
+          {
+            diagram->ArcMidpoints(i, 0) = ux / norm;
+            diagram->ArcMidpoints(i, 1) = uy / norm;
+          }
+        }
+        const double area = std::max(0.0, cell.Area);
+        areas[i] = area;
+        if (area > 0.0)
+        {
+          diagram->CellCentroids(i, 0) = sx + cell.Mx / area;
+          diagram->CellCentroids(i, 1) = sy + cell.My / area;
+        }
+      }
+    });
+
+  // 4. Shared edges with positive length inside the disk.
+  std::size_t count = 0;
+  for (const PowerEdge& e : edges)
+  {
+    count += e.T1 > e.T0 ? 1 : 0;
+  }
+  diagram->Edges.resize(static_cast<Eigen::Index>(count), 2);
+  diagram->EdgeLengths.resize(static_cast<Eigen::Index>(count));
+  diagram->EdgeEndpoints.resize(static_cast<Eigen::Index>(count), 4);
+  Eigen::Index row = 0;
+  for (const PowerEdge& e : edges)
+  {
+    if (e.T1 <= e.T0)
+    {
+      continue;
+    }
+    diagram->Edges(row, 0) = std::min(e.A, e.B);
+    diagram->Edges(row, 1) = std::max(e.A, e.B);
+    diagram->EdgeLengths(row) = e.T1 - e.T0;
+    diagram->EdgeEndpoints(row, 0) = e.C * e.Nx - e.T0 * e.Ny;
+    diagram->EdgeEndpoints(row, 1) = e.C * e.Ny + e.T0 * e.Nx;
+    diagram->EdgeEndpoints(row, 2) = e.C * e.Nx - e.T1 * e.Ny;
+    diagram->EdgeEndpoints(row, 3) = e.C * e.Ny + e.T1 * e.Nx;
+    ++row;
+  }
+  return Status::Success();
+}
+
+} // namespace omtparam

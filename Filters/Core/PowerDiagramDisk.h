@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Power diagram of weighted sites restricted to the closed unit disk, with
+// every cell clipped exactly by the unit circle (paper §2.2, §3.2 step 2).
+//
+// The cell of site i for power weights w is
+//   W_i(w) = { x in D : |x - y_i|^2 - w_i <= |x - y_j|^2 - w_j for all j };
+// for the OMT heights h of the paper (cell = argmax <x, y_i> + h_i) the weight
+// is w_i = |y_i|^2 + 2 h_i, and w = 0 is the Voronoi diagram. The
+// combinatorics come from CGAL's Regular_triangulation_2 (exact predicates,
+// inexact constructions); all geometry (power centres, clipped power edges,
+// circular arcs, areas, centroids) is then evaluated from the weights,
+// relative to each cell's own site, so that the areas of tiny cells keep their
+// relative accuracy. Arcs of the circle inside a cell are the intersection of
+// the arcs that each of its half-planes cuts from the circle, which makes every
+// quantity a continuous function of the weights (no angle ambiguity when a
+// power centre lies on the circle).
+#ifndef OMTParam_Core_PowerDiagramDisk_h
+#define OMTParam_Core_PowerDiagramDisk_h
+
+#include "OMTStatus.h"
+
+#include <Eigen/Core>
+
+namespace omtparam
+{
+
+/// Cells of a power diagram clipped by the unit disk.
+struct DiskPowerDiagram
+{
+  /// Area of each clipped cell (0 for hidden sites and cells outside the disk).
+  ///   #S
+  Eigen::VectorXd CellAreas;
+  /// Centroid of each clipped cell, circular segments included; the site itself for empty cells.
+  ///   #S by 2
+  Eigen::MatrixXd CellCentroids;
+  /// Total angle of the unit circle inside each cell (0 for cells away from the circle).
+  ///   #S
+  Eigen::VectorXd ArcAngles;
+  /// Unit vector towards the angular mean of each cell's circle arcs (for one
+  /// arc, its midpoint); the zero vector where ArcAngles is 0.
+  ///   #S by 2
+  Eigen::MatrixXd ArcMidpoints;
+  /// Pairs of neighbouring cells whose shared power edge has positive length inside the disk.
+  ///   #E by 2, row = (i, j) with i < j
+  Eigen::MatrixXi Edges;
+  /// Length of each shared power edge inside the disk.
+  ///   #E
+  Eigen::VectorXd EdgeLengths;
+  /// End points of each shared power edge inside the disk: (x0, y0, x1, y1).
+  ///   #E by 4
+  Eigen::MatrixXd EdgeEndpoints;
+  /// Number of sites hidden in the regular triangulation (empty power cells in the whole plane).
+  int NumberOfHiddenSites = 0;
+};
+
+/// Computes the power diagram of weighted sites, clipped by the unit disk.
+///   sites    #S by 2 site positions y_i (anywhere; usually inside the closed unit disk)
+///   weights  #S power weights w_i (CGAL's convention; OMT heights h give w_i = |y_i|^2 + 2 h_i)
+///   diagram  output; see DiskPowerDiagram
+///   numberOfThreads  threads for the per-face / per-edge geometry (0 = hardware concurrency)
+/// Returns InvalidParameter for mismatched sizes or non-finite input, Ok otherwise.
+/// The cell areas sum to pi up to rounding.
+Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
+  DiskPowerDiagram* diagram, int numberOfThreads = 0);
+
+} // namespace omtparam
+
+#endif

@@ -1,0 +1,217 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "SemiDiscreteOMT.h"
+
+#include "SparseSolver.h"
+
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+namespace omtparam
+{
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+/// Hessian of the energy in the heights (eq. 14), lower triangle only:
+/// off-diagonal -|e_ij| / |y_i - y_j|, diagonal the sum of their magnitudes.
+Eigen::SparseMatrix<double> AssembleHessian(
+  const Eigen::MatrixXd& sites, const DiskPowerDiagram& diagram)
+{
+  const Eigen::Index n = sites.rows();
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(static_cast<std::size_t>(diagram.Edges.rows() + n));
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index e = 0; e < diagram.Edges.rows(); ++e)
+  {
+    const int i = diagram.Edges(e, 0), j = diagram.Edges(e, 1);
+    const double value = diagram.EdgeLengths(e) / (sites.row(i) - sites.row(j)).norm();
+    triplets.emplace_back(std::max(i, j), std::min(i, j), -value);
+    diagonal(i) += value;
+    diagonal(j) += value;
+  }
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    triplets.emplace_back(static_cast<int>(i), static_cast<int>(i), diagonal(i));
+  }
+  Eigen::SparseMatrix<double> H(n, n);
+  H.setFromTriplets(triplets.begin(), triplets.end());
+  return H;
+}
+
+double MaxRelativeError(const Eigen::VectorXd& areas, const Eigen::VectorXd& targets)
+{
+  return ((areas - targets).array().abs() / targets.array()).maxCoeff();
+}
+
+std::string Format(double value)
+{
+  std::ostringstream stream;
+  stream.precision(3);
+  stream << value;
+  return stream.str();
+}
+} // namespace
+
+Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::VectorXd& targetAreas,
+  const OMTOptions& options, OMTResult* result)
+{
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&start]()
+  { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  if (result == nullptr)
+  {
+    return Status(StatusCode::InvalidParameter, "SolveSemiDiscreteOMTOnDisk: null result");
+  }
+  const Eigen::Index n = sites.rows();
+  if (n == 0 || sites.cols() != 2 || targetAreas.size() != n)
+  {
+    return Status(StatusCode::InvalidParameter,
+      "OMT: expected #S > 0 sites as a #S by 2 matrix and #S target areas");
+  }
+  if (!sites.allFinite() || !targetAreas.allFinite())
+  {
+    return Status(StatusCode::InvalidParameter, "OMT: non-finite site position or target area");
+  }
+  if (!(options.Tolerance > 0.0) || options.MaximumIterations < 0)
+  {
+    return Status(StatusCode::InvalidParameter,
+      "OMT: the tolerance must be positive and the iteration limit non-negative");
+  }
+  const double radius = sites.rowwise().norm().maxCoeff();
+  if (radius > 1.0 + 1e-9)
+  {
+    return Status(StatusCode::InvalidParameter,
+      "OMT: a site lies outside the unit disk (|y| = " + Format(radius) + ")");
+  }
+  const Eigen::Index nonPositive = (targetAreas.array() <= 0.0).count();
+  if (nonPositive > 0)
+  {
+    return Status(StatusCode::InvalidParameter,
+      "OMT: " + std::to_string(nonPositive) + " target areas are not positive");
+  }
+  const double total = targetAreas.sum();
+  if (std::abs(total - Pi) > 1e-9 * Pi)
+  {
+    return Status(StatusCode::InvalidParameter,
+      "OMT: the target areas sum to " + Format(total) + " instead of pi; normalise them");
+  }
+
+  // Weights w_i = |y_i|^2 + 2 h_i; w = 0 is the Voronoi start h_i = -|y_i|^2 / 2.
+  Eigen::VectorXd weights = Eigen::VectorXd::Zero(n);
+  DiskPowerDiagram diagram;
+  Status status = ComputeDiskPowerDiagram(sites, weights, &diagram, options.NumberOfThreads);
+  if (!status.Ok())
+  {
+    return status;
+  }
+  const Eigen::Index emptyAtStart = (diagram.CellAreas.array() <= 0.0).count();
+  if (emptyAtStart > 0)
+  {
+    return Status(StatusCode::InvalidParameter,
+      "OMT: " + std::to_string(emptyAtStart) +
+        " sites coincide with another site (duplicate positions); merge them first");
+  }
+  const double epsilon = 0.5 * std::min(targetAreas.minCoeff(), diagram.CellAreas.minCoeff());
+
+  auto finish = [&](int iterations, double error)
+  {
+    result->Heights = 0.5 * (weights - sites.rowwise().squaredNorm());
+    result->Heights.array() -= result->Heights.dot(targetAreas) / total;
+    result->CellAreas = diagram.CellAreas;
+    result->CellCentroids = diagram.CellCentroids;
+    result->Diagram = std::move(diagram);
+    result->Iterations = iterations;
+    result->MaxRelativeAreaError = error;
+    result->Seconds = elapsed();
+  };
+
+  Eigen::Index pinned;
+  targetAreas.maxCoeff(&pinned);
+  SparseCholeskySolver solver;
+  solver.SetPinned({ static_cast<int>(pinned) });
+  result->StepHalvings = 0;
+
+  double error = MaxRelativeError(diagram.CellAreas, targetAreas);
+  double residual = (diagram.CellAreas - targetAreas).norm();
+  const double initialError = std::max(error, options.Tolerance * 1.0000001);
+  int iteration = 0;
+  for (; error >= options.Tolerance; ++iteration)
+  {
+    if (iteration >= options.MaximumIterations)
+    {
+      finish(iteration, error);
+      return Status(StatusCode::NotConverged,
+        "OMT did not converge in " + std::to_string(iteration) +
+          " Newton steps: largest relative cell-area error " + Format(error) + " (tolerance " +
+          Format(options.Tolerance) + "); raise MaximumIterations or the tolerance");
+    }
+    if (options.Progress)
+    {
+      const double fraction =
+        std::log(initialError / error) / std::log(initialError / options.Tolerance);
+      if (!options.Progress(std::min(1.0, std::max(0.0, fraction))))
+      {
+        finish(iteration, error);
+        return Status(StatusCode::Aborted, "OMT aborted by the caller");
+      }
+    }
+
+    // Newton direction in the heights: H dh = nu - A.
+    status = solver.Factorize(AssembleHessian(sites, diagram));
+    if (!status.Ok())
+    {
+      finish(iteration, error);
+      return Status(StatusCode::NumericalFailure,
+        "OMT: the Hessian factorization failed at Newton step " + std::to_string(iteration) + " (" +
+          status.Message + ")");
+    }
+    const Eigen::VectorXd direction = solver.Solve(targetAreas - diagram.CellAreas).col(0);
+
+    // Damping (KMT 2019): halve until no cell falls below epsilon and the
+    // residual decreases by the factor (1 - t/2).
+    double step = 1.0;
+    DiskPowerDiagram trial;
+    Eigen::VectorXd trialWeights;
+    for (int halving = 0;; ++halving)
+    {
+      if (halving > 60)
+      {
+        finish(iteration, error);
+        return Status(StatusCode::NumericalFailure,
+          "OMT: the damped Newton line search failed at step " + std::to_string(iteration) +
+            " (largest relative cell-area error " + Format(error) + ")");
+      }
+      trialWeights = weights + 2.0 * step * direction;
+      status = ComputeDiskPowerDiagram(sites, trialWeights, &trial, options.NumberOfThreads);
+      if (!status.Ok())
+      {
+        return status;
+      }
+      const double trialResidual = (trial.CellAreas - targetAreas).norm();
+      if (trial.CellAreas.minCoeff() >= epsilon && trialResidual <= (1.0 - 0.5 * step) * residual)
+      {
+        residual = trialResidual;
+        break;
+      }
+      step *= 0.5;
+      ++result->StepHalvings;
+    }
+    weights.swap(trialWeights);
+    diagram = std::move(trial);
+    error = MaxRelativeError(diagram.CellAreas, targetAreas);
+  }
+  if (options.Progress)
+  {
+    options.Progress(1.0);
+  }
+  finish(iteration, error);
+  return Status::Success();
+}
+
+} // namespace omtparam

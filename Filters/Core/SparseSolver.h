@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Sparse Cholesky (LDL^T) solver for the symmetric positive semi-definite
+// systems of the Newton methods (Ricci-flow Hessian, OMT Hessian, layout
+// Laplacian). The symbolic analysis (fill-reducing ordering and elimination
+// tree) is done once and reused for every numeric refactorization with the
+// same sparsity pattern; it is redone only when the pattern changes. A gauge
+// (kernel such as the constant vector) is fixed by pinning unknowns to zero.
+#ifndef OMTParam_Core_SparseSolver_h
+#define OMTParam_Core_SparseSolver_h
+
+#include "OMTStatus.h"
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <memory>
+#include <vector>
+
+namespace omtparam
+{
+
+class SparseCholeskySolver
+{
+public:
+  SparseCholeskySolver();
+  ~SparseCholeskySolver();
+  SparseCholeskySolver(const SparseCholeskySolver&) = delete;
+  SparseCholeskySolver& operator=(const SparseCholeskySolver&) = delete;
+
+  /// Unknowns held at zero (their rows and columns are removed from the
+  /// system). Pinning one vertex fixes the additive gauge of a Laplacian.
+  ///   pinned  indices in [0, n); changing them forces a new analysis
+  void SetPinned(const std::vector<int>& pinned);
+
+  /// Factorizes A restricted to the unpinned unknowns.
+  ///   A  n by n symmetric matrix; only its lower triangle (row >= column) is read
+  ///   shift  added to every diagonal entry of the reduced matrix (0: none)
+  ///   returns Ok, or NumericalFailure when the factorization breaks down or
+  ///   the matrix is not positive definite (a non-positive pivot)
+  Status Factorize(const Eigen::SparseMatrix<double>& A, double shift = 0.0);
+
+  /// Solves A x = b after a successful Factorize.
+  ///   b  n right-hand side (or n by k columns); rows of pinned unknowns are ignored
+  ///   returns n (by k) solution with zeros at the pinned unknowns
+  Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const;
+
+  /// Number of symbolic analyses and of numeric factorizations done so far.
+  int NumberOfAnalyses() const;
+  int NumberOfFactorizations() const;
+
+  /// Smallest pivot of the last factorization (> 0 for a positive definite matrix).
+  double MinimumPivot() const;
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+} // namespace omtparam
+
+#endif

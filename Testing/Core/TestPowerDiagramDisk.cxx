@@ -1,0 +1,321 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Power diagrams clipped by the unit disk: closed forms for simple cells, an
+// independent brute-force clipper for random diagrams, derivative identities
+// for the shared edge lengths, degenerate cases and speed.
+#include "PowerDiagramDisk.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <vector>
+
+namespace
+{
+using omtparam::ComputeDiskPowerDiagram;
+using omtparam::DiskPowerDiagram;
+
+constexpr double Pi = 3.14159265358979323846;
+
+/// Area of the cap { x in D : x_0 >= c } of the unit disk.
+double CapArea(double c)
+{
+  return std::acos(c) - c * std::sqrt(1.0 - c * c);
+}
+
+/// Random points uniformly distributed in the disk of radius r.
+Eigen::MatrixXd RandomSitesInDisk(int n, double r, unsigned seed)
+{
+  std::mt19937 generator(seed);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  Eigen::MatrixXd sites(n, 2);
+  for (int i = 0; i < n;)
+  {
+    const double x = uniform(generator), y = uniform(generator);
+    if (x * x + y * y < 1.0)
+    {
+      sites(i, 0) = r * x;
+      sites(i, 1) = r * y;
+      ++i;
+    }
+  }
+  return sites;
+}
+
+/// Brute force: the unit circle as an m-gon clipped by the half-planes of all
+/// other sites (Sutherland-Hodgman); returns area and centroid of cell i.
+void BruteForceCell(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights, int i, int m,
+  double* area, Eigen::Vector2d* centroid)
+{
+  std::vector<Eigen::Vector2d> polygon(m), next;
+  for (int k = 0; k < m; ++k)
+  {
+    const double angle = 2.0 * Pi * k / m;
+    polygon[k] = Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  }
+  const Eigen::Vector2d yi = sites.row(i).transpose();
+  for (int j = 0; j < sites.rows() && !polygon.empty(); ++j)
+  {
+    if (j == i)
+    {
+      continue;
+    }
+    // Cell i: 2 x.(y_j - y_i) <= |y_j|^2 - |y_i|^2 + w_i - w_j.
+    const Eigen::Vector2d yj = sites.row(j).transpose();
+    const Eigen::Vector2d e = yj - yi;
+    const double c = 0.5 * (yj.squaredNorm() - yi.squaredNorm() + weights(i) - weights(j));
+    next.clear();
+    for (std::size_t k = 0; k < polygon.size(); ++k)
+    {
+      const Eigen::Vector2d& p = polygon[k];
+      const Eigen::Vector2d& q = polygon[(k + 1) % polygon.size()];
+      const double fp = p.dot(e) - c, fq = q.dot(e) - c;
+      if (fp <= 0.0)
+      {
+        next.push_back(p);
+      }
+      if ((fp < 0.0) != (fq < 0.0) && fp != fq)
+      {
+        next.push_back(p + (q - p) * (fp / (fp - fq)));
+      }
+    }
+    polygon.swap(next);
+  }
+  double a = 0.0;
+  Eigen::Vector2d moment(0.0, 0.0);
+  for (std::size_t k = 0; k < polygon.size(); ++k)
+  {
+    const Eigen::Vector2d p = polygon[k] - yi;
+    const Eigen::Vector2d q = polygon[(k + 1) % polygon.size()] - yi;
+    const double cross = p.x() * q.y() - p.y() * q.x();
+    a += 0.5 * cross;
+    moment += (p + q) * cross / 6.0;
+  }
+  *area = a;
+  *centroid = a > 0.0 ? Eigen::Vector2d(yi + moment / a) : yi;
+}
+
+double EdgeLength(const DiskPowerDiagram& d, int i, int j)
+{
+  for (Eigen::Index e = 0; e < d.Edges.rows(); ++e)
+  {
+    if ((d.Edges(e, 0) == i && d.Edges(e, 1) == j) || (d.Edges(e, 0) == j && d.Edges(e, 1) == i))
+    {
+      return d.EdgeLengths(e);
+    }
+  }
+  return 0.0;
+}
+} // namespace
+
+TEST(PowerDiagramDisk, SingleSiteIsTheWholeDisk)
+{
+  Eigen::MatrixXd sites(1, 2);
+  sites << 0.3, -0.2;
+  DiskPowerDiagram d;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, Eigen::VectorXd::Zero(1), &d).Ok());
+  EXPECT_NEAR(d.CellAreas(0), Pi, 1e-14);
+  EXPECT_NEAR(d.CellCentroids(0, 0), 0.0, 1e-14);
+  EXPECT_NEAR(d.CellCentroids(0, 1), 0.0, 1e-14);
+  EXPECT_NEAR(d.ArcAngles(0), 2.0 * Pi, 1e-14);
+  EXPECT_EQ(d.Edges.rows(), 0);
+}
+
+TEST(PowerDiagramDisk, TwoSitesGiveCapsWithClosedForms)
+{
+  // Cells { x_0 <= c } and { x_0 >= c }: pick the weights that put the bisector at c.
+  for (double c : { 0.0, 0.3, -0.7, 0.999 })
+  {
+    Eigen::MatrixXd sites(2, 2);
+    sites << -0.2, 0.0, 0.4, 0.0;
+    // 2 c (y1 - y0) = |y1|^2 - |y0|^2 + w0 - w1 with w0 = 0.
+    Eigen::VectorXd w(2);
+    w << 0.0, 0.4 * 0.4 - 0.2 * 0.2 - 2.0 * c * 0.6;
+    DiskPowerDiagram d;
+    ASSERT_TRUE(ComputeDiskPowerDiagram(sites, w, &d).Ok());
+    const double cap = CapArea(c);
+    EXPECT_NEAR(d.CellAreas(1), cap, 1e-13) << "c = " << c;
+    EXPECT_NEAR(d.CellAreas(0), Pi - cap, 1e-13) << "c = " << c;
+    // Centroid of the cap: (2/3) (1 - c^2)^{3/2} / area.
+    const double s = std::sqrt(1.0 - c * c);
+    // (c = 0.999: a cap of area 6e-5 whose site is 0.6 away; rounding of the
+    // chord endpoints times that lever arm is ~1e-11.)
+    EXPECT_NEAR(d.CellCentroids(1, 0), 2.0 / 3.0 * s * s * s / cap, 1e-10);
+    EXPECT_NEAR(d.CellCentroids(0, 0), -2.0 / 3.0 * s * s * s / (Pi - cap), 1e-12);
+    EXPECT_NEAR(d.CellCentroids(1, 1), 0.0, 1e-10);
+    ASSERT_EQ(d.Edges.rows(), 1);
+    EXPECT_NEAR(d.EdgeLengths(0), 2.0 * s, 1e-13);
+    EXPECT_NEAR(d.EdgeEndpoints(0, 0), c, 1e-13);
+    EXPECT_NEAR(d.EdgeEndpoints(0, 2), c, 1e-13);
+    EXPECT_NEAR(std::abs(d.EdgeEndpoints(0, 1) - d.EdgeEndpoints(0, 3)), 2.0 * s, 1e-13);
+    EXPECT_NEAR(d.ArcAngles(1), 2.0 * std::acos(c), 1e-12);
+    EXPECT_NEAR(d.ArcMidpoints(1, 0), 1.0, 1e-13);
+  }
+}
+
+TEST(PowerDiagramDisk, CollinearSitesGiveSlabs)
+{
+  Eigen::MatrixXd sites(3, 2);
+  sites << -0.5, 0.0, 0.0, 0.0, 0.5, 0.0;
+  DiskPowerDiagram d;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, Eigen::VectorXd::Zero(3), &d).Ok());
+  const double cap = CapArea(0.25);
+  EXPECT_NEAR(d.CellAreas(0), cap, 1e-13);
+  EXPECT_NEAR(d.CellAreas(2), cap, 1e-13);
+  EXPECT_NEAR(d.CellAreas(1), Pi - 2.0 * cap, 1e-13);
+  EXPECT_NEAR(EdgeLength(d, 0, 1), 2.0 * std::sqrt(1.0 - 0.0625), 1e-13);
+  EXPECT_EQ(EdgeLength(d, 0, 2), 0.0);
+}
+
+TEST(PowerDiagramDisk, MatchesBruteForceClippingOnRandomDiagrams)
+{
+  // Sites spread beyond the disk too, random weights: cells inside, crossing the
+  // circle, outside it, unbounded hull cells and hidden sites all occur.
+  const int n = 120;
+  Eigen::MatrixXd sites = RandomSitesInDisk(n, 1.3, 7);
+  std::mt19937 generator(11);
+  std::uniform_real_distribution<double> uniform(-0.05, 0.05);
+  Eigen::VectorXd w(n);
+  for (int i = 0; i < n; ++i)
+  {
+    w(i) = uniform(generator);
+  }
+  w(5) = -2.0; // certainly hidden
+  DiskPowerDiagram d;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, w, &d).Ok());
+  EXPECT_GE(d.NumberOfHiddenSites, 1);
+  EXPECT_NEAR(d.CellAreas.sum(), Pi, 1e-12);
+  const int m = 1 << 16; // inscribed polygon: area error < 2 pi^3 / (3 m^2) ~ 5e-9 in total
+  int empty = 0, crossing = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    double area;
+    Eigen::Vector2d centroid;
+    BruteForceCell(sites, w, i, m, &area, &centroid);
+    EXPECT_NEAR(d.CellAreas(i), area, 1e-8) << "cell " << i;
+    if (area > 1e-4)
+    {
+      EXPECT_NEAR(d.CellCentroids(i, 0), centroid.x(), 1e-6) << "cell " << i;
+      EXPECT_NEAR(d.CellCentroids(i, 1), centroid.y(), 1e-6) << "cell " << i;
+    }
+    empty += d.CellAreas(i) == 0.0 ? 1 : 0;
+    crossing += d.ArcAngles(i) > 0.0 ? 1 : 0;
+  }
+  EXPECT_EQ(d.CellAreas(5), 0.0);
+  EXPECT_GT(empty, 10);    // hidden and outside cells
+  EXPECT_GT(crossing, 10); // cells cut by the circle
+}
+
+TEST(PowerDiagramDisk, EdgeLengthsAreTheAreaDerivatives)
+{
+  // dA_i / dw_j = -l_ij / (2 |y_i - y_j|) for neighbours j != i.
+  const int n = 300;
+  const Eigen::MatrixXd sites = RandomSitesInDisk(n, 1.0, 3);
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
+  DiskPowerDiagram d0;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, w, &d0).Ok());
+  const double step = 1e-7;
+  for (int j : { 0, 17, 123, 299 })
+  {
+    Eigen::VectorXd wp = w, wm = w;
+    wp(j) += step;
+    wm(j) -= step;
+    DiskPowerDiagram dp, dm;
+    ASSERT_TRUE(ComputeDiskPowerDiagram(sites, wp, &dp).Ok());
+    ASSERT_TRUE(ComputeDiskPowerDiagram(sites, wm, &dm).Ok());
+    const Eigen::VectorXd derivative = (dp.CellAreas - dm.CellAreas) / (2.0 * step);
+    double diagonal = 0.0;
+    for (int i = 0; i < n; ++i)
+    {
+      if (i == j)
+      {
+        continue;
+      }
+      const double expected = -EdgeLength(d0, i, j) / (2.0 * (sites.row(i) - sites.row(j)).norm());
+      EXPECT_NEAR(derivative(i), expected, 1e-6 * (1.0 + std::abs(expected)));
+      diagonal -= expected;
+    }
+    EXPECT_NEAR(derivative(j), diagonal, 1e-6 * (1.0 + diagonal));
+  }
+}
+
+TEST(PowerDiagramDisk, DuplicateSitesAndCellsOutsideTheDisk)
+{
+  Eigen::MatrixXd sites(5, 2);
+  sites << 0.0, 0.0, 0.9, 0.0, -0.3, 0.5, -0.3, -0.5, -0.3, 0.5;
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(5);
+  // Bisector between sites 0 and 1 at x = 1.05: the visible cell of site 1 misses the disk.
+  w(1) = 0.81 - 2.0 * 1.05 * 0.9;
+  DiskPowerDiagram d;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, w, &d).Ok());
+  EXPECT_EQ(d.CellAreas(1), 0.0);
+  EXPECT_EQ(d.NumberOfHiddenSites, 1); // one of the two copies of (-0.3, 0.5)
+  EXPECT_TRUE(d.CellAreas(2) == 0.0 || d.CellAreas(4) == 0.0);
+  EXPECT_NEAR(d.CellAreas.sum(), Pi, 1e-13);
+  for (int i : { 0, 2, 3 })
+  {
+    double area;
+    Eigen::Vector2d centroid;
+    BruteForceCell(sites, w, i, 1 << 16, &area, &centroid);
+    EXPECT_NEAR(d.CellAreas(i) + (i == 2 ? d.CellAreas(4) : 0.0), area, 1e-8);
+  }
+}
+
+TEST(PowerDiagramDisk, TinyCellsKeepTheirRelativeAccuracy)
+{
+  // A fine uniform grid: each cell's area must match its neighbours' to ~1e-12
+  // relatively, far below the OMT tolerance.
+  const int k = 400;
+  std::vector<Eigen::Vector2d> points;
+  for (int a = 0; a < k; ++a)
+  {
+    for (int b = 0; b < k; ++b)
+    {
+      const Eigen::Vector2d p(-1.0 + (a + 0.5) * 2.0 / k, -1.0 + (b + 0.5) * 2.0 / k);
+      if (p.norm() < 0.99)
+      {
+        points.push_back(p);
+      }
+    }
+  }
+  Eigen::MatrixXd sites(points.size(), 2);
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    sites.row(i) = points[i].transpose();
+  }
+  DiskPowerDiagram d;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, Eigen::VectorXd::Zero(sites.rows()), &d).Ok());
+  const double cell = 4.0 / (k * k);
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < sites.rows(); ++i)
+  {
+    if (sites.row(i).norm() < 0.97)
+    {
+      worst = std::max(worst, std::abs(d.CellAreas(i) - cell) / cell);
+    }
+  }
+  EXPECT_LT(worst, 1e-10);
+}
+
+TEST(PowerDiagramDisk, HundredThousandSitesWellUnderASecond)
+{
+  const int n = 100000;
+  const Eigen::MatrixXd sites = RandomSitesInDisk(n, 1.0, 5);
+  std::mt19937 generator(2);
+  std::uniform_real_distribution<double> uniform(-1e-6, 1e-6);
+  Eigen::VectorXd w(n);
+  for (int i = 0; i < n; ++i)
+  {
+    w(i) = uniform(generator);
+  }
+  DiskPowerDiagram d;
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, w, &d).Ok());
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "[ figures  ] 100k-site clipped power diagram: " << seconds << " s\n";
+  EXPECT_NEAR(d.CellAreas.sum(), Pi, 1e-11);
+  EXPECT_LT(seconds, 1.0);
+}

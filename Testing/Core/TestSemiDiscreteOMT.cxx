@@ -1,0 +1,407 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The semi-discrete OMT solver and the area-preserving map built on it:
+// measure preserved cell by cell, identity for uniform density, the closed-form
+// radial map for a radial density, cylinders, hole scales, importance, and the
+// distortion figures on a curved surface.
+#include "AreaPreservingMap.h"
+#include "MeshTopology.h"
+#include "PowerDiagramDisk.h"
+#include "SemiDiscreteOMT.h"
+#include "SyntheticMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <vector>
+
+namespace
+{
+using namespace omtparam;
+
+constexpr double Pi = 3.14159265358979323846;
+
+Eigen::MatrixXd RandomSitesInDisk(int n, unsigned seed)
+{
+  std::mt19937 generator(seed);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  Eigen::MatrixXd sites(n, 2);
+  for (int i = 0; i < n;)
+  {
+    const double x = uniform(generator), y = uniform(generator);
+    if (x * x + y * y < 1.0)
+    {
+      sites(i, 0) = x;
+      sites(i, 1) = y;
+      ++i;
+    }
+  }
+  return sites;
+}
+
+/// A planar mesh (z = 0) and its identity "conformal" map, with its loops.
+struct PlanarProblem
+{
+  TriangleMesh Mesh;
+  Eigen::MatrixXd UV;
+  std::vector<std::vector<int>> Loops;
+  int Exterior = 0;
+  std::vector<Eigen::Vector2d> Centers;
+  std::vector<double> Radii;
+};
+
+PlanarProblem MakePlanarProblem(
+  const TriangleMesh& planar, const std::vector<synthetic::Circle>& holes)
+{
+  PlanarProblem p;
+  p.Mesh = planar;
+  p.UV = planar.V.leftCols(2);
+  const MeshTopology topology(planar.NumberOfVertices(), planar.F);
+  p.Loops = topology.BoundaryLoops();
+  // The exterior loop is the one farthest from the origin.
+  double farthest = -1.0;
+  for (std::size_t l = 0; l < p.Loops.size(); ++l)
+  {
+    const double r = p.UV.row(p.Loops[l][0]).norm();
+    if (r > farthest)
+    {
+      farthest = r;
+      p.Exterior = static_cast<int>(l);
+    }
+  }
+  // Inner loops in loop order: match each to its circle.
+  for (std::size_t l = 0; l < p.Loops.size(); ++l)
+  {
+    if (static_cast<int>(l) == p.Exterior)
+    {
+      continue;
+    }
+    const Eigen::Vector2d q = p.UV.row(p.Loops[l][0]).transpose();
+    double best = 1e300;
+    synthetic::Circle match;
+    for (const auto& c : holes)
+    {
+      const double d = std::abs((q - Eigen::Vector2d(c.X, c.Y)).norm() - c.Radius);
+      if (d < best)
+      {
+        best = d;
+        match = c;
+      }
+    }
+    p.Centers.emplace_back(match.X, match.Y);
+    p.Radii.push_back(match.Radius);
+  }
+  return p;
+}
+
+double MaxDisplacement(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b)
+{
+  return (a - b).rowwise().norm().maxCoeff();
+}
+} // namespace
+
+TEST(SemiDiscreteOMT, MeasureIsPreservedCellByCell)
+{
+  const int n = 2000;
+  const Eigen::MatrixXd sites = RandomSitesInDisk(n, 21);
+  std::mt19937 generator(4);
+  std::uniform_real_distribution<double> uniform(0.2, 5.0);
+  Eigen::VectorXd targets(n);
+  for (int i = 0; i < n; ++i)
+  {
+    targets(i) = uniform(generator);
+  }
+  targets *= Pi / targets.sum();
+  OMTOptions options;
+  OMTResult result;
+  const Status status = SolveSemiDiscreteOMTOnDisk(sites, targets, options, &result);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  std::cout << "[ figures  ] 2000 random masses (ratio 25): " << result.Iterations
+            << " Newton steps, " << result.StepHalvings << " halvings, error "
+            << result.MaxRelativeAreaError << ", " << result.Seconds << " s\n";
+  EXPECT_LT(result.MaxRelativeAreaError, options.Tolerance);
+  EXPECT_LE(result.Iterations, 30);
+  // Recompute the diagram from the returned heights: every cell has its mass.
+  DiskPowerDiagram check;
+  ASSERT_TRUE(
+    ComputeDiskPowerDiagram(sites, sites.rowwise().squaredNorm() + 2.0 * result.Heights, &check)
+      .Ok());
+  for (int i = 0; i < n; ++i)
+  {
+    EXPECT_NEAR(check.CellAreas(i) / targets(i), 1.0, 1e-8) << "cell " << i;
+  }
+  EXPECT_NEAR(result.Heights.dot(targets), 0.0, 1e-12);
+}
+
+TEST(SemiDiscreteOMT, ReportsNonConvergenceAbortAndBadInput)
+{
+  const Eigen::MatrixXd sites = RandomSitesInDisk(500, 8);
+  Eigen::VectorXd targets = Eigen::VectorXd::Ones(500);
+  targets.head(250) *= 10.0;
+  targets *= Pi / targets.sum();
+  OMTOptions options;
+  options.MaximumIterations = 1;
+  OMTResult result;
+  Status status = SolveSemiDiscreteOMTOnDisk(sites, targets, options, &result);
+  EXPECT_EQ(status.Code, StatusCode::NotConverged);
+  EXPECT_NE(status.Message.find("1 Newton steps"), std::string::npos) << status.Message;
+  EXPECT_NE(status.Message.find("error"), std::string::npos) << status.Message;
+
+  options.MaximumIterations = 100;
+  int calls = 0;
+  options.Progress = [&calls](double fraction)
+  {
+    EXPECT_GE(fraction, 0.0);
+    EXPECT_LE(fraction, 1.0);
+    return ++calls < 2;
+  };
+  status = SolveSemiDiscreteOMTOnDisk(sites, targets, options, &result);
+  EXPECT_EQ(status.Code, StatusCode::Aborted);
+  EXPECT_EQ(calls, 2);
+
+  options.Progress = nullptr;
+  EXPECT_EQ(SolveSemiDiscreteOMTOnDisk(sites, targets * 2.0, options, &result).Code,
+    StatusCode::InvalidParameter); // total is not pi
+  Eigen::MatrixXd duplicated = sites;
+  duplicated.row(7) = duplicated.row(3);
+  EXPECT_EQ(SolveSemiDiscreteOMTOnDisk(duplicated, targets, options, &result).Code,
+    StatusCode::InvalidParameter);
+  Eigen::MatrixXd outside = sites;
+  outside(0, 0) = 1.5;
+  EXPECT_EQ(SolveSemiDiscreteOMTOnDisk(outside, targets, options, &result).Code,
+    StatusCode::InvalidParameter);
+}
+
+TEST(AreaPreservingMap, UniformDiskIsCloseToIdentityAndConvergesUnderRefinement)
+{
+  // Planar disk, uniform density: the exact answer is the identity. The
+  // paper's plain centroid rule differs from it by a first-order
+  // discretisation error (max |UV - id| < 0.1 h, h = edge length, halving
+  // with h); the bias-corrected placement removes it up to rounding.
+  double previous = 1e300;
+  for (int rings : { 8, 16, 32 })
+  {
+    const PlanarProblem p = MakePlanarProblem(synthetic::MakeDisk(rings), {});
+    AreaPreservingResult plain, corrected;
+    Status status = ComputeAreaPreservingMap(p.Mesh, p.UV, p.Loops, p.Exterior, {}, {},
+      Eigen::VectorXd(), {}, OMTOptions(), &plain, false);
+    ASSERT_TRUE(status.Ok()) << status.Message;
+    status = ComputeAreaPreservingMap(
+      p.Mesh, p.UV, p.Loops, p.Exterior, {}, {}, Eigen::VectorXd(), {}, OMTOptions(), &corrected);
+    ASSERT_TRUE(status.Ok()) << status.Message;
+    const double error = MaxDisplacement(plain.UV, p.UV);
+    const double h = 1.0 / rings;
+    std::cout << "[ figures  ] uniform disk, " << rings
+              << " rings: plain centroids max |UV - id| = " << error << " = " << error / h
+              << " h (area ratio std " << plain.AreaRatioStd << "), corrected "
+              << MaxDisplacement(corrected.UV, p.UV) << " (std " << corrected.AreaRatioStd << "), "
+              << plain.Iterations << " Newton steps\n";
+    EXPECT_LT(error, 0.1 * h);
+    EXPECT_LT(error, 0.55 * previous);
+    EXPECT_LT(MaxDisplacement(corrected.UV, p.UV), 1e-10);
+    EXPECT_EQ(plain.InvertedFaces, 0);
+    EXPECT_EQ(corrected.InvertedFaces, 0);
+    EXPECT_LT(plain.MaxRelativeAreaError, 1e-8);
+    for (int k : p.Loops[p.Exterior])
+    {
+      EXPECT_NEAR(plain.UV.row(k).norm(), 1.0, 1e-14);
+      EXPECT_NEAR(corrected.UV.row(k).norm(), 1.0, 1e-14);
+    }
+    previous = error;
+  }
+}
+
+TEST(AreaPreservingMap, RadialDensityGivesTheClosedFormRadialMap)
+{
+  // Density rho(r) = 1 + 3 r^2 on the target (here: the importance of the
+  // vertices of a planar disk). A radial map pushing the uniform disk onto rho
+  // sends radius s to R with s^2 = int_0^R rho t dt / int_0^1 rho t dt, so the
+  // vertex at conformal radius R lands at s(R) = sqrt((2 R^2 + 3 R^4) / 5).
+  double previous = 1e300;
+  for (int rings : { 12, 24, 48 })
+  {
+    const PlanarProblem p = MakePlanarProblem(synthetic::MakeDisk(rings), {});
+    const int n = p.Mesh.NumberOfVertices();
+    Eigen::VectorXd importance(n);
+    for (int k = 0; k < n; ++k)
+    {
+      const double r = p.UV.row(k).norm();
+      importance(k) = 1.0 + 3.0 * r * r;
+    }
+    AreaPreservingResult result;
+    const Status status = ComputeAreaPreservingMap(
+      p.Mesh, p.UV, p.Loops, p.Exterior, {}, {}, importance, {}, OMTOptions(), &result);
+    ASSERT_TRUE(status.Ok()) << status.Message;
+    double radialError = 0.0, angularError = 0.0;
+    for (int k = 0; k < n; ++k)
+    {
+      const double R = p.UV.row(k).norm();
+      const double s = std::sqrt((2.0 * R * R + 3.0 * R * R * R * R) / 5.0);
+      radialError = std::max(radialError, std::abs(result.UV.row(k).norm() - s));
+      if (R > 0.0)
+      {
+        const Eigen::Vector2d u = result.UV.row(k).transpose().normalized();
+        const Eigen::Vector2d v = p.UV.row(k).transpose() / R;
+        angularError = std::max(angularError, std::abs(u.x() * v.y() - u.y() * v.x()) * s);
+      }
+    }
+    std::cout << "[ figures  ] radial density, " << rings << " rings: max radial error "
+              << radialError << ", max tangential error " << angularError << "\n";
+    // Measured: 0.0011, 0.00067, 0.00037 at 12, 24, 48 rings (first order).
+    EXPECT_LT(radialError, 0.02 / rings);
+    EXPECT_LT(angularError, 0.02 / rings);
+    EXPECT_LT(radialError, 0.7 * previous);
+    EXPECT_EQ(result.InvertedFaces, 0);
+    previous = radialError;
+  }
+}
+
+TEST(AreaPreservingMap, CylinderRingsOfEqualHeightGetEqualArea)
+{
+  // The cylinder r = 1, 0 <= z <= 1 maps conformally onto the annulus
+  // e^{-1} <= |w| <= 1 by w = e^{z - 1} e^{i theta}; after OMT every band
+  // between consecutive rings has the same 2-D area.
+  const int around = 96, along = 24;
+  const TriangleMesh cylinder = synthetic::MakeCylinder(1.0, 1.0, around, along);
+  const int n = cylinder.NumberOfVertices();
+  Eigen::MatrixXd uv(n, 2);
+  for (int k = 0; k < n; ++k)
+  {
+    const double scale = std::exp(cylinder.V(k, 2) - 1.0);
+    const double theta = std::atan2(cylinder.V(k, 1), cylinder.V(k, 0));
+    uv(k, 0) = scale * std::cos(theta);
+    uv(k, 1) = -scale * std::sin(theta); // orientation-preserving: conj(e^{z - 1 + i theta})
+  }
+  const MeshTopology topology(n, cylinder.F);
+  const auto& loops = topology.BoundaryLoops();
+  ASSERT_EQ(loops.size(), 2u);
+  const int exterior = cylinder.V(loops[0][0], 2) > 0.5 ? 0 : 1;
+  const double inner = std::exp(-1.0);
+  AreaPreservingResult result;
+  const Status status = ComputeAreaPreservingMap(cylinder, uv, loops, exterior,
+    { Eigen::Vector2d(0.0, 0.0) }, { inner }, Eigen::VectorXd(), {}, OMTOptions(), &result);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  const Eigen::VectorXd areas = SignedFaceAreas2D(result.UV, cylinder.F);
+  std::vector<double> bands(along, 0.0);
+  for (int f = 0; f < cylinder.NumberOfFaces(); ++f)
+  {
+    const double z = (cylinder.V(cylinder.F(f, 0), 2) + cylinder.V(cylinder.F(f, 1), 2) +
+                       cylinder.V(cylinder.F(f, 2), 2)) /
+      3.0;
+    bands[std::min(along - 1, static_cast<int>(z * along))] += areas(f);
+  }
+  const double mean = (Pi - Pi * inner * inner) / along; // holes keep their conformal area
+  double worst = 0.0;
+  for (double band : bands)
+  {
+    worst = std::max(worst, std::abs(band / mean - 1.0));
+  }
+  double worstInterior = 0.0;
+  for (int i = 1; i + 1 < along; ++i)
+  {
+    worstInterior = std::max(worstInterior, std::abs(bands[i] / mean - 1.0));
+  }
+  std::cout << "[ figures  ] cylinder: worst band area error " << worst
+            << " (bands off the boundary " << worstInterior << "), area ratio std "
+            << result.AreaRatioStd << ", hole area / conformal "
+            << result.HoleAreas[0] / (Pi * inner * inner) << "\n";
+  // The two bands along the boundary circles are off by O(h) (2.3 % here, 1.2 %
+  // at twice the resolution); the other bands agree to 0.1 %.
+  EXPECT_LT(worst, 0.03);
+  EXPECT_LT(worstInterior, 0.002);
+  EXPECT_EQ(result.InvertedFaces, 0);
+  EXPECT_NEAR(result.HoleAreas[0] / (Pi * inner * inner), 1.0, 0.01);
+}
+
+TEST(AreaPreservingMap, HoleScaleTwoDoublesTheHoleArea)
+{
+  const std::vector<synthetic::Circle> holes = { { 0.35, 0.1, 0.25 }, { -0.4, -0.3, 0.15 } };
+  const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain(holes, 0.03), holes);
+  ASSERT_EQ(p.Centers.size(), 2u);
+  AreaPreservingResult plain, scaled;
+  Status status = ComputeAreaPreservingMap(p.Mesh, p.UV, p.Loops, p.Exterior, p.Centers, p.Radii,
+    Eigen::VectorXd(), {}, OMTOptions(), &plain);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  status = ComputeAreaPreservingMap(p.Mesh, p.UV, p.Loops, p.Exterior, p.Centers, p.Radii,
+    Eigen::VectorXd(), { 2.0, 1.0 }, OMTOptions(), &scaled);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  const double ratio0 = scaled.HoleAreas[0] / plain.HoleAreas[0];
+  const double ratio1 = scaled.HoleAreas[1] / plain.HoleAreas[1];
+  std::cout << "[ figures  ] hole scale 2: area x" << ratio0 << " (other hole x" << ratio1
+            << "), area ratio std " << scaled.AreaRatioStd << "\n";
+  EXPECT_NEAR(ratio0, 2.0, 0.02);
+  EXPECT_NEAR(ratio1, 1.0, 0.01);
+  EXPECT_EQ(plain.InvertedFaces, 0);
+  EXPECT_EQ(scaled.InvertedFaces, 0);
+  // Inner boundary vertices on their hole's cell boundary, exterior ones on the circle.
+  for (int k : p.Loops[p.Exterior])
+  {
+    EXPECT_NEAR(scaled.UV.row(k).norm(), 1.0, 1e-14);
+  }
+}
+
+TEST(AreaPreservingMap, ImportanceFourQuadruplesTheRegionShare)
+{
+  // Importance given per face (as a cell array): vertex factor = area-weighted
+  // mean of its faces' factors, so the vertex masses are exactly a third of the
+  // importance-weighted face areas.
+  const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain({}, 0.025), {});
+  const int n = p.Mesh.NumberOfVertices(), m = p.Mesh.NumberOfFaces();
+  const Eigen::VectorXd faceAreas = FaceAreas(p.Mesh.V, p.Mesh.F);
+  std::vector<bool> inRegion(m);
+  Eigen::VectorXd weighted = Eigen::VectorXd::Zero(n), plain = Eigen::VectorXd::Zero(n);
+  for (int f = 0; f < m; ++f)
+  {
+    const double x =
+      (p.UV(p.Mesh.F(f, 0), 0) + p.UV(p.Mesh.F(f, 1), 0) + p.UV(p.Mesh.F(f, 2), 0)) / 3.0;
+    inRegion[f] = x > 0.2;
+    for (int c = 0; c < 3; ++c)
+    {
+      weighted(p.Mesh.F(f, c)) += faceAreas(f) * (inRegion[f] ? 4.0 : 1.0);
+      plain(p.Mesh.F(f, c)) += faceAreas(f);
+    }
+  }
+  const Eigen::VectorXd importance = weighted.cwiseQuotient(plain);
+  AreaPreservingResult result;
+  const Status status = ComputeAreaPreservingMap(
+    p.Mesh, p.UV, p.Loops, p.Exterior, {}, {}, importance, {}, OMTOptions(), &result);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  const Eigen::VectorXd areas2d = SignedFaceAreas2D(result.UV, p.Mesh.F);
+  double in2 = 0.0, out2 = 0.0, in3 = 0.0, out3 = 0.0;
+  for (int f = 0; f < m; ++f)
+  {
+    (inRegion[f] ? in2 : out2) += areas2d(f);
+    (inRegion[f] ? in3 : out3) += faceAreas(f);
+  }
+  const double factor = (in2 / out2) / (in3 / out3);
+  std::cout << "[ figures  ] importance 4: region share x" << factor << "\n";
+  EXPECT_NEAR(factor, 4.0, 0.08);
+  EXPECT_EQ(result.InvertedFaces, 0);
+}
+
+TEST(AreaPreservingMap, CurvedSurfaceMeetsTheQualityTargets)
+{
+  // A paraboloid z = r^2 over a Delaunay-refined unit disk, with the planar
+  // projection as the "conformal" map: its area distortion runs from 1 to
+  // sqrt(5) = 2.24, which OMT must remove.
+  const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain({}, 0.02), {});
+  TriangleMesh lifted = p.Mesh;
+  lifted.V.conservativeResize(Eigen::NoChange, 3);
+  lifted.V.col(2) = p.UV.rowwise().squaredNorm();
+  AreaPreservingResult result;
+  const Status status = ComputeAreaPreservingMap(
+    lifted, p.UV, p.Loops, p.Exterior, {}, {}, Eigen::VectorXd(), {}, OMTOptions(), &result);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  AreaPreservingResult before;
+  ComputeAreaRatioStatistics(lifted.V, p.UV, lifted.F, &before);
+  std::cout << "[ figures  ] paraboloid, " << lifted.NumberOfFaces()
+            << " faces: " << result.Iterations << " Newton steps, std " << before.AreaRatioStd
+            << " -> " << result.AreaRatioStd << ", max " << result.AreaRatioMax << ", within 10 % "
+            << result.FractionWithin10Percent << ", " << result.Seconds << " s\n";
+  EXPECT_LE(result.Iterations, 50);
+  EXPECT_EQ(result.InvertedFaces, 0);
+  EXPECT_LE(result.AreaRatioStd, 0.04);
+  EXPECT_LE(result.AreaRatioMax, 2.0);
+  EXPECT_GE(result.FractionWithin10Percent, 0.95);
+}
