@@ -65,7 +65,7 @@ vtkSmartPointer<vtkPolyData> RunReader(Reader* reader, const std::string& path, 
   reader->SetFileName(path.c_str());
   reader->Update();
   vtkPolyData* output = reader->GetOutput();
-  if (!errors->Message.empty() || !output)
+  if (!errors->Message.empty() || !output || reader->GetErrorCode() != 0)
   {
     *error = "cannot read " + path + ": " +
       (errors->Message.empty() ? std::string("unreadable file") : errors->Message);
@@ -270,6 +270,12 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string* e
   if (ext == ".vtp")
   {
     vtkNew<vtkXMLPolyDataReader> reader;
+    // The XML parser reports through its own object: ask first.
+    if (!reader->CanReadFile(path.c_str()))
+    {
+      *error = "cannot read " + path + ": not a VTK XML PolyData file";
+      return nullptr;
+    }
     return RunReader(reader.Get(), path, error);
   }
   if (ext == ".vtk")
@@ -302,6 +308,11 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string* e
   if (ext == ".ply")
   {
     vtkNew<vtkPLYReader> reader;
+    if (!vtkPLYReader::CanReadFile(path.c_str()))
+    {
+      *error = "cannot read " + path + ": not a PLY file";
+      return nullptr;
+    }
     return RunReader(reader.Get(), path, error);
   }
   if (ext == ".obj")

@@ -400,6 +400,8 @@ int main(int argc, char* argv[])
   {
     return code;
   }
+  // Every VTK message reaches the user through the observers below, as one line.
+  vtkObject::GlobalWarningDisplayOff();
   const auto begin = std::chrono::steady_clock::now();
   RunSummary summary;
   auto finish = [&](int code, vtkPolyData* result)
