@@ -5,11 +5,13 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCommand.h"
 #include "vtkDataSetSurfaceFilter.h"
+#include "vtkFloatArray.h"
 #include "vtkGenericDataObjectReader.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
 #include "vtkPLYWriter.h"
+#include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyDataWriter.h"
@@ -415,9 +417,20 @@ bool WriteSurface(vtkPolyData* surface, const std::string& path, std::string* er
   }
   else if (ext == ".ply")
   {
+    // VTK 9.2's PLY writer reads texture coordinates as float (and crashes on
+    // double): hand it a float copy.
+    vtkNew<vtkPolyData> copy;
+    copy->ShallowCopy(surface);
+    if (vtkDataArray* tcoords = surface->GetPointData()->GetTCoords())
+    {
+      vtkNew<vtkFloatArray> floats;
+      floats->DeepCopy(tcoords);
+      floats->SetName(tcoords->GetName());
+      copy->GetPointData()->SetTCoords(floats);
+    }
     vtkNew<vtkPLYWriter> writer;
     writer->AddObserver(vtkCommand::ErrorEvent, errors);
-    writer->SetInputData(surface);
+    writer->SetInputData(copy);
     writer->SetFileName(path.c_str());
     ok = writer->Write();
   }

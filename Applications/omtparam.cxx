@@ -55,6 +55,21 @@ options:
   --exterior-boundary N
                        boundary loop that becomes the unit circle, in the order
                        of the loops' smallest point id (default: the longest)
+  --scheme NAME        conformal scheme of stage 1: circle-packing (the
+                       paper's) or vertex-scaling (default: the filter's,
+                       see the user guide)
+  --curvature-tolerance X
+                       stage 1 stops when the largest curvature error (radians)
+                       is below X (default 1e-9)
+  --tolerance X        stage 2 stops when the largest relative cell-area error
+                       is below X (default 1e-8)
+  --hole-scale S       every hole takes S times its circle-domain share of the
+                       disk (default 1)
+  --hole-scales S1,S2,...
+                       per-hole factors on top of --hole-scale, for inner loops
+                       1, 2, ... (BoundaryLoop labels)
+  --importance ARRAY   a point or cell array of INPUT whose positive values
+                       multiply the target area of their region
   --report FILE.json   write a JSON report: mesh, status, warnings, solver
                        statistics, seconds
   --screenshot FILE.png
@@ -77,7 +92,21 @@ struct Options
   bool ConformalOnly = false;
   bool Verbose = false;
   int ExteriorBoundary = -1;
+  int Scheme = -1; // -1: the filter's default
+  double CurvatureTolerance = 1e-9;
+  double Tolerance = 1e-8;
+  double HoleScale = 1.0;
+  std::vector<double> HoleScales;
+  std::string Importance;
 };
+
+/// Parses a positive finite number; false on anything else.
+bool ParsePositive(const std::string& text, double* value)
+{
+  char* end = nullptr;
+  *value = std::strtod(text.c_str(), &end);
+  return !text.empty() && *end == '\0' && std::isfinite(*value) && *value > 0.0;
+}
 
 /// Collects a filter's warnings and errors instead of VTK's multi-line print-out.
 class MessageCollector : public vtkCommand
@@ -354,6 +383,54 @@ int ParseArguments(int argc, char* argv[], Options* options, bool* exitNow)
         return ArgumentError("--exterior-boundary needs an integer >= -1");
       }
     }
+    else if (arg == "--scheme")
+    {
+      std::string text;
+      if (!value(&text) || (text != "circle-packing" && text != "vertex-scaling"))
+      {
+        return ArgumentError("--scheme needs circle-packing or vertex-scaling");
+      }
+      options->Scheme = text == "circle-packing" ? vtkRicciFlowCircleDomain::CIRCLE_PACKING
+                                                 : vtkRicciFlowCircleDomain::VERTEX_SCALING;
+    }
+    else if (arg == "--curvature-tolerance" || arg == "--tolerance" || arg == "--hole-scale")
+    {
+      std::string text;
+      double number = 0.0;
+      if (!value(&text) || !ParsePositive(text, &number))
+      {
+        return ArgumentError(arg + " needs a positive number");
+      }
+      (arg == "--tolerance"
+          ? options->Tolerance
+          : (arg == "--hole-scale" ? options->HoleScale : options->CurvatureTolerance)) = number;
+    }
+    else if (arg == "--hole-scales")
+    {
+      std::string text;
+      if (!value(&text))
+      {
+        return ArgumentError("--hole-scales needs a comma-separated list of positive numbers");
+      }
+      std::stringstream list(text);
+      std::string item;
+      while (std::getline(list, item, ','))
+      {
+        double number = 0.0;
+        if (!ParsePositive(item, &number))
+        {
+          return ArgumentError("--hole-scales needs a comma-separated list of positive numbers");
+        }
+        options->HoleScales.push_back(number);
+      }
+    }
+    else if (arg == "--importance")
+    {
+      if (!value(&options->Importance))
+      {
+        return ArgumentError("--importance needs an array name");
+      }
+    }
     else if (arg == "--conformal-only")
     {
       options->ConformalOnly = true;
@@ -447,9 +524,37 @@ int main(int argc, char* argv[])
   vtkNew<vtkRicciFlowCircleDomain> conformal;
   conformal->SetInputData(surface);
   conformal->SetExteriorBoundary(options.ExteriorBoundary);
+  if (options.Scheme >= 0)
+  {
+    conformal->SetScheme(options.Scheme);
+  }
+  conformal->SetCurvatureTolerance(options.CurvatureTolerance);
   vtkNew<vtkOMTAreaPreserving> areaPreserving;
   areaPreserving->SetInputConnection(conformal->GetOutputPort());
   areaPreserving->SetExteriorBoundary(options.ExteriorBoundary);
+  areaPreserving->SetTolerance(options.Tolerance);
+  areaPreserving->SetHoleAreaScale(options.HoleScale);
+  for (size_t h = 0; h < options.HoleScales.size(); ++h)
+  {
+    areaPreserving->SetHoleScale(static_cast<int>(h), options.HoleScales[h]);
+  }
+  if (!options.Importance.empty())
+  {
+    const bool isPointArray = surface->GetPointData()->GetArray(options.Importance.c_str());
+    const bool isCellArray = surface->GetCellData()->GetArray(options.Importance.c_str());
+    if (!isPointArray && !isCellArray)
+    {
+      summary.Status = "InvalidInput";
+      summary.Message = "--importance " + options.Importance + ": " + options.Input +
+        " has no point or cell array of that name";
+      return finish(ExitInvalidInput, nullptr);
+    }
+    areaPreserving->UseImportanceArrayOn();
+    areaPreserving->SetInputArrayToProcess(0, 0, 0,
+      isPointArray ? vtkDataObject::FIELD_ASSOCIATION_POINTS
+                   : vtkDataObject::FIELD_ASSOCIATION_CELLS,
+      options.Importance.c_str());
+  }
 
   std::vector<vtkParameterizationFilter*> stages{ conformal };
   if (!options.ConformalOnly)

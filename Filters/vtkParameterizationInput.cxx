@@ -3,11 +3,17 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkTriangleFilter.h"
 
+#include "Distortion.h"
+
+#include <algorithm>
 #include <sstream>
 
 namespace
@@ -187,4 +193,83 @@ omtparam::Status PrepareParameterizationInput(
     }
   }
   return Status::Success();
+}
+
+vtkSmartPointer<vtkDataArray> ScatterToInputPoints(const vtkParameterizationInput& prepared,
+  const Eigen::MatrixXd& values, const char* name, double fill)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  const int components = static_cast<int>(values.cols());
+  array->SetNumberOfComponents(components);
+  const vtkIdType numberOfPoints = static_cast<vtkIdType>(prepared.InputToMeshPoint.size());
+  array->SetNumberOfTuples(numberOfPoints);
+  for (vtkIdType i = 0; i < numberOfPoints; ++i)
+  {
+    const int v = prepared.InputToMeshPoint[i];
+    for (int c = 0; c < components; ++c)
+    {
+      array->SetTypedComponent(i, c, v >= 0 ? values(v, c) : fill);
+    }
+  }
+  return array;
+}
+
+void AttachParameterization(const vtkParameterizationInput& prepared, const Eigen::MatrixXd& UV,
+  const char* tcoordsName, const char* areaDistortionName, const char* angleDistortionName,
+  bool flatten, vtkPolyData* output)
+{
+  auto tcoords = ScatterToInputPoints(prepared, UV, tcoordsName);
+  output->GetPointData()->RemoveArray(tcoordsName);
+  output->GetPointData()->SetTCoords(tcoords);
+
+  // Cells of the output are the triangles of prepared.Mesh, in the same order.
+  omtparam::DistortionStatistics distortion;
+  omtparam::ComputeDistortion(prepared.Mesh.V, UV, prepared.Mesh.F, &distortion);
+  const Eigen::VectorXd& area = distortion.Area.AreaRatio;
+  const Eigen::VectorXd angle =
+    distortion.SigmaMax.array() / distortion.SigmaMin.array().abs().max(1e-300);
+  for (const auto& named :
+    { std::make_pair(areaDistortionName, &area), std::make_pair(angleDistortionName, &angle) })
+  {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(named.first);
+    array->SetNumberOfValues(named.second->size());
+    for (Eigen::Index f = 0; f < named.second->size(); ++f)
+    {
+      array->SetValue(f, (*named.second)(f));
+    }
+    output->GetCellData()->RemoveArray(named.first);
+    output->GetCellData()->AddArray(array);
+  }
+
+  if (flatten)
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(tcoords->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < tcoords->GetNumberOfTuples(); ++i)
+    {
+      points->SetPoint(i, tcoords->GetComponent(i, 0), tcoords->GetComponent(i, 1), 0.0);
+    }
+    output->SetPoints(points);
+  }
+}
+
+void AddFieldValue(vtkPolyData* output, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  output->GetFieldData()->RemoveArray(name);
+  output->GetFieldData()->AddArray(array);
+}
+
+std::function<bool(double)> MakeProgressCallback(vtkAlgorithm* algorithm, double begin, double end)
+{
+  return [algorithm, begin, end](double fraction)
+  {
+    algorithm->UpdateProgress(begin + (end - begin) * std::min(std::max(fraction, 0.0), 1.0));
+    return algorithm->GetAbortExecute() == 0;
+  };
 }

@@ -10,9 +10,12 @@
 #include "OMTStatus.h"
 #include "TriangleMesh.h"
 
+#include "vtkAlgorithm.h"
+#include "vtkDataArray.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +41,29 @@ struct vtkParameterizationInput
   omtparam::ValidationReport Report;
   std::vector<std::string> Warnings;
 };
+
+/// Attaches a parameterization to `output` (a copy of prepared.Triangles):
+/// the TCoords point array (made active), the per-face AreaDistortion and
+/// AngleDistortion cell arrays and, when `flatten`, the points (u, v, 0).
+/// Points used by no triangle get (0, 0).
+///   UV  #V by 2 map of prepared.Mesh's vertices
+void AttachParameterization(const vtkParameterizationInput& prepared, const Eigen::MatrixXd& UV,
+  const char* tcoordsName, const char* areaDistortionName, const char* angleDistortionName,
+  bool flatten, vtkPolyData* output);
+
+/// A point array of the mesh vertices' values, scattered back to the input
+/// points (unused points get `fill`).
+///   values  #V by k
+vtkSmartPointer<vtkDataArray> ScatterToInputPoints(const vtkParameterizationInput& prepared,
+  const Eigen::MatrixXd& values, const char* name, double fill = 0.0);
+
+/// A core progress callback that reports `begin + fraction (end - begin)`
+/// through the algorithm's UpdateProgress and returns false (abort the
+/// solver) once the pipeline asked the algorithm to abort.
+std::function<bool(double)> MakeProgressCallback(vtkAlgorithm* algorithm, double begin, double end);
+
+/// Adds a one-value field array (solver statistics).
+void AddFieldValue(vtkPolyData* output, const char* name, double value);
 
 /// Converts `input` into `prepared` and validates it. Polygons and strips are
 /// triangulated, vertex and line cells ignored; both with a warning.

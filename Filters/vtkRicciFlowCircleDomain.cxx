@@ -3,10 +3,16 @@
 
 #include "vtkParameterizationInput.h"
 
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+#include "RicciFlow.h"
 
 vtkStandardNewMacro(vtkRicciFlowCircleDomain);
 
@@ -20,6 +26,70 @@ vtkRicciFlowCircleDomain::~vtkRicciFlowCircleDomain()
   this->SetConformalFactorArrayName(nullptr);
 }
 
+bool vtkRicciFlowCircleDomain::ComputeMap(
+  vtkParameterizationInput& prepared, vtkPolyData* output, double progressBegin, double progressEnd)
+{
+  omtparam::RicciFlowOptions options;
+  options.Scheme = this->Scheme == VERTEX_SCALING ? omtparam::ConformalScheme::VertexScaling
+                                                  : omtparam::ConformalScheme::CirclePacking;
+  options.CurvatureTolerance = this->CurvatureTolerance;
+  options.RoundnessTolerance = this->RoundnessTolerance;
+  options.MaximumNewtonIterations = this->MaximumIterations;
+  options.ExteriorLoop = 0; // prepared.Loops lists the exterior loop first
+  auto progress = MakeProgressCallback(this, progressBegin, progressEnd);
+  options.Progress = [&progress](double fraction, const char*) { return progress(fraction); };
+
+  omtparam::RicciFlowResult result;
+  const omtparam::Status status =
+    omtparam::ComputeCircleDomainMap(prepared.Mesh, prepared.Loops, options, &result);
+  if (!status.Ok())
+  {
+    this->Fail(output, static_cast<int>(status.Code), status.Message);
+    return false;
+  }
+
+  if (result.InvertedFaces > 0)
+  {
+    // Not silent: a map that is not bijective everywhere must say so.
+    vtkWarningMacro(<< result.InvertedFaces
+                    << " faces are inverted or collapsed in the conformal map (conformal factor "
+                       "range "
+                    << result.ConformalFactor.maxCoeff() - result.ConformalFactor.minCoeff()
+                    << "): the map is not bijective there");
+  }
+  this->CopyInputToOutput(prepared, output);
+  AttachParameterization(prepared, result.UV, this->TCoordsArrayName, this->AreaDistortionArrayName,
+    this->AngleDistortionArrayName, this->OutputFlattened, output);
+  output->GetPointData()->AddArray(
+    ScatterToInputPoints(prepared, result.ConformalFactor, this->ConformalFactorArrayName));
+
+  // The circle domain: hole k (BoundaryLoop label k) is HoleCenters/HoleRadii tuple k-1.
+  vtkNew<vtkDoubleArray> centers;
+  centers->SetName("HoleCenters");
+  centers->SetNumberOfComponents(2);
+  vtkNew<vtkDoubleArray> radii;
+  radii->SetName("HoleRadii");
+  for (size_t h = 0; h < result.HoleRadii.size(); ++h)
+  {
+    centers->InsertNextTuple2(result.HoleCenters[h].x(), result.HoleCenters[h].y());
+    radii->InsertNextValue(result.HoleRadii[h]);
+  }
+  output->GetFieldData()->AddArray(centers);
+  output->GetFieldData()->AddArray(radii);
+  vtkNew<vtkStringArray> scheme;
+  scheme->SetName("RicciFlowScheme");
+  scheme->InsertNextValue(omtparam::ConformalSchemeName(options.Scheme));
+  output->GetFieldData()->AddArray(scheme);
+  AddFieldValue(output, "RicciFlowIterations", result.NewtonIterations);
+  AddFieldValue(output, "RicciFlowOuterIterations", result.OuterIterations);
+  AddFieldValue(output, "RicciFlowEdgeFlips", result.EdgeFlips);
+  AddFieldValue(output, "RicciFlowCurvatureError", result.CurvatureError);
+  AddFieldValue(output, "RicciFlowRoundness", result.Roundness);
+  AddFieldValue(output, "RicciFlowInvertedFaces", result.InvertedFaces);
+  AddFieldValue(output, "RicciFlowSeconds", result.Seconds);
+  return true;
+}
+
 int vtkRicciFlowCircleDomain::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -30,17 +100,14 @@ int vtkRicciFlowCircleDomain::RequestData(
   vtkParameterizationInput prepared;
   if (!this->PrepareInput(input, prepared))
   {
+    output->Initialize();
     return 1;
   }
   this->UpdateProgress(0.05);
-
-  // The Ricci-flow solver is not part of this build yet: the input has been
-  // validated and is passed through with its boundary labels, nothing else.
-  this->CopyInputToOutput(prepared, output);
-  this->Succeed();
-  vtkWarningMacro(<< "input validated (" << prepared.Loops.size()
-                  << " boundary loops); the Ricci-flow solver is not available in this build, "
-                     "so the geometry is passed through without texture coordinates");
+  if (this->ComputeMap(prepared, output, 0.05, 1.0))
+  {
+    this->Succeed();
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -40,8 +40,11 @@ public:
 
   ///@{
   /**
-   * Discrete conformal scheme: CIRCLE_PACKING (the paper's, eq. 6) or
-   * VERTEX_SCALING (Springborn, Schroeder and Pinkall 2008).
+   * Discrete conformal scheme: VERTEX_SCALING (default; Springborn,
+   * Schroeder and Pinkall 2008, with intrinsic Delaunay flips) or
+   * CIRCLE_PACKING (the paper's, eq. 6). Vertex scaling converges on every
+   * real mesh we test; circle packing fails on meshes with very obtuse
+   * triangles (see Documentation/AlgorithmNotes-RicciFlow.md).
    */
   vtkSetClampMacro(Scheme, int, CIRCLE_PACKING, VERTEX_SCALING);
   vtkGetMacro(Scheme, int);
@@ -88,9 +91,17 @@ protected:
   vtkRicciFlowCircleDomain();
   ~vtkRicciFlowCircleDomain() override;
 
+  /**
+   * Runs the solver on validated input and fills `output` (or fails it).
+   * Used by RequestData and by vtkOMTAreaPreserving when given a raw surface.
+   */
+  bool ComputeMap(vtkParameterizationInput& prepared, vtkPolyData* output, double progressBegin,
+    double progressEnd);
+  friend class vtkOMTAreaPreserving;
+
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int Scheme = CIRCLE_PACKING;
+  int Scheme = VERTEX_SCALING;
   double CurvatureTolerance = 1e-9;
   double RoundnessTolerance = 1e-6;
   int MaximumIterations = 500;

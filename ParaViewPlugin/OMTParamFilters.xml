@@ -23,13 +23,15 @@
         </DataTypeDomain>
         <Documentation>A genus-0 triangle surface with at least one boundary loop.</Documentation>
       </InputProperty>
-      <IntVectorProperty name="Scheme" command="SetScheme" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Scheme" command="SetScheme" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Circle packing (paper)"/>
           <Entry value="1" text="Vertex scaling"/>
         </EnumerationDomain>
-        <Documentation>Discrete conformal scheme: the paper's circle packing metric with fixed
-          intersection angles, or vertex scaling (discrete conformal equivalence).</Documentation>
+        <Documentation>Discrete conformal scheme: vertex scaling (discrete conformal equivalence
+          with intrinsic Delaunay flips; converges on every real mesh tested) or the paper's
+          circle packing metric with fixed intersection angles (slightly lower angle error where
+          it converges).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ExteriorBoundary" command="SetExteriorBoundary"
                          number_of_elements="1" default_values="-1">

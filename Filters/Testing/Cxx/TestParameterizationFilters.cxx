@@ -7,7 +7,10 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkOMTAreaPreserving.h"
@@ -132,13 +135,12 @@ TEST(ParameterizationFilters, RejectEmptyAndNonFiniteInput)
     nan, vtkParameterizationFilter::StatusNonFiniteCoordinates, "1 ");
 }
 
-TEST(ParameterizationFilters, PassThroughKeepsPointsAndLabelsLoops)
+TEST(ParameterizationFilters, RicciFlowMapsAnnulusToItselfAndLabelsLoops)
 {
-  // An annulus: the outer circle (longer) is the exterior loop 0, the inner one is loop 1.
+  // A planar annulus is its own circle domain: the outer circle (longer) is
+  // the exterior loop 0 on the unit circle, the inner one loop 1 at radius 0.4.
   auto input = omtparam_io::ToPolyData(syn::MakeAnnulus(0.4, 1.0, 6, 48));
   vtkNew<vtkRicciFlowCircleDomain> filter;
-  vtkNew<MessageCounter> messages;
-  filter->AddObserver(vtkCommand::WarningEvent, messages);
   filter->SetInputData(input);
   filter->Update();
   ASSERT_EQ(filter->GetStatus(), vtkParameterizationFilter::StatusOk) << filter->GetStatusMessage();
@@ -147,29 +149,66 @@ TEST(ParameterizationFilters, PassThroughKeepsPointsAndLabelsLoops)
   EXPECT_EQ(output->GetNumberOfCells(), input->GetNumberOfCells());
   auto* labels = vtkIntArray::SafeDownCast(output->GetPointData()->GetArray("BoundaryLoop"));
   ASSERT_TRUE(labels);
+  vtkDataArray* tcoords = output->GetPointData()->GetTCoords();
+  ASSERT_TRUE(tcoords);
+  EXPECT_STREQ(tcoords->GetName(), "TCoords");
+  ASSERT_TRUE(output->GetPointData()->GetArray("ConformalFactor"));
+  ASSERT_TRUE(output->GetCellData()->GetArray("AreaDistortion"));
+  ASSERT_TRUE(output->GetCellData()->GetArray("AngleDistortion"));
   int counts[3] = { 0, 0, 0 }; // interior, exterior, inner
   for (vtkIdType i = 0; i < output->GetNumberOfPoints(); ++i)
   {
     double p[3];
     output->GetPoint(i, p);
-    const double r = std::hypot(p[0], p[1]);
+    const double r3 = std::hypot(p[0], p[1]);
+    const double* uv = tcoords->GetTuple2(i);
+    const double r2 = std::hypot(uv[0], uv[1]);
     const int label = labels->GetValue(i);
     ASSERT_GE(label, -1);
     ASSERT_LE(label, 1);
     counts[label + 1]++;
+    EXPECT_LE(r2, 1.0 + 1e-12);
     if (label == 0)
     {
-      EXPECT_NEAR(r, 1.0, 1e-12);
+      EXPECT_NEAR(r3, 1.0, 1e-12); // the input's outer circle
+      EXPECT_NEAR(r2, 1.0, 1e-12);
     }
     if (label == 1)
     {
-      EXPECT_NEAR(r, 0.4, 1e-12);
+      EXPECT_NEAR(r3, 0.4, 1e-12);
+      EXPECT_NEAR(r2, 0.4, 1e-3);
     }
   }
   EXPECT_EQ(counts[1], 48);
   EXPECT_EQ(counts[2], 48);
-  // No placeholder texture coordinates while the solver is not there.
-  EXPECT_EQ(output->GetPointData()->GetTCoords(), nullptr);
+  // The circle domain in the field data: one hole of radius 0.4 at the centre.
+  auto* radii = vtkDataArray::SafeDownCast(output->GetFieldData()->GetAbstractArray("HoleRadii"));
+  auto* centers =
+    vtkDataArray::SafeDownCast(output->GetFieldData()->GetAbstractArray("HoleCenters"));
+  ASSERT_TRUE(radii && centers);
+  ASSERT_EQ(radii->GetNumberOfTuples(), 1);
+  EXPECT_NEAR(radii->GetTuple1(0), 0.4, 1e-3);
+  EXPECT_NEAR(std::hypot(centers->GetComponent(0, 0), centers->GetComponent(0, 1)), 0.0, 1e-3);
+  // The angle distortion of a map of a planar mesh onto itself is ~1.
+  double range[2];
+  output->GetCellData()->GetArray("AngleDistortion")->GetRange(range);
+  EXPECT_LT(range[1], 1.01);
+  EXPECT_GE(range[0], 1.0 - 1e-12);
+
+  // OutputFlattened: the points become (u, v, 0), same connectivity.
+  filter->OutputFlattenedOn();
+  filter->Update();
+  vtkPolyData* flat = filter->GetOutput();
+  ASSERT_EQ(flat->GetNumberOfPoints(), input->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < flat->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    flat->GetPoint(i, p);
+    const double* uv = flat->GetPointData()->GetTCoords()->GetTuple2(i);
+    EXPECT_DOUBLE_EQ(p[0], uv[0]);
+    EXPECT_DOUBLE_EQ(p[1], uv[1]);
+    EXPECT_DOUBLE_EQ(p[2], 0.0);
+  }
 }
 
 TEST(ParameterizationFilters, TriangulatesPolygonsWithAWarning)

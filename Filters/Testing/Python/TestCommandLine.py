@@ -49,7 +49,8 @@ with tempfile.TemporaryDirectory() as tmp:
     rc, out, _ = run("--help")
     check(rc == 0, "--help exits 0")
     for option in ("--output", "--conformal-only", "--report", "--screenshot", "--verbose",
-                   "--exterior-boundary", "--help", "exit codes"):
+                   "--exterior-boundary", "--scheme", "--curvature-tolerance", "--tolerance",
+                   "--hole-scale", "--hole-scales", "--importance", "--help", "exit codes"):
         check(option in out, f"--help documents {option}")
 
     # Bad arguments.
@@ -57,7 +58,14 @@ with tempfile.TemporaryDirectory() as tmp:
                           (["a.vtp", "b.vtp"], "more than one input"),
                           ([os.path.join(data_dir, "disk.vtp"), "-o", "out.txt"], ".vtp"),
                           ([os.path.join(data_dir, "disk.vtp"), "--exterior-boundary", "x"],
-                           "--exterior-boundary")):
+                           "--exterior-boundary"),
+                          ([os.path.join(data_dir, "disk.vtp"), "--scheme", "ricci"], "--scheme"),
+                          ([os.path.join(data_dir, "disk.vtp"), "--tolerance", "-1"], "--tolerance"),
+                          ([os.path.join(data_dir, "disk.vtp"), "--hole-scale", "0"], "--hole-scale"),
+                          ([os.path.join(data_dir, "disk.vtp"), "--hole-scales", "1,x"],
+                           "--hole-scales"),
+                          ([os.path.join(data_dir, "disk.vtp"), "--importance", "NoSuchArray"],
+                           "no point or cell array")):
         rc, _, err = run(*args)
         check(rc == 2 and len(error_lines(err)) == 1 and mention in err,
               f"arguments {args}: rc {rc}, stderr {err!r}")

@@ -27,7 +27,7 @@ reader = XMLPolyDataReader(FileName=[os.path.join(data_dir, "colon_tube.vtp")])
 conformal = RicciFlowCircleDomain(Input=reader)  # noqa: F821 (made by LoadPlugin)
 area = OMTAreaPreserving(Input=conformal)  # noqa: F821
 # The proxies' defaults equal the C++ defaults.
-check(conformal.Scheme == "Circle packing (paper)", f"Scheme default {conformal.Scheme}")
+check(conformal.Scheme == "Vertex scaling", f"Scheme default {conformal.Scheme}")
 check(abs(conformal.CurvatureTolerance - 1e-9) < 1e-20, "CurvatureTolerance default")
 check(conformal.ExteriorBoundary == -1, "ExteriorBoundary default")
 check(abs(area.Tolerance - 1e-8) < 1e-20, "Tolerance default")

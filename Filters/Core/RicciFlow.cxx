@@ -1,0 +1,1312 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "RicciFlow.h"
+
+#include "IntrinsicTriangulation.h"
+#include "MeshTopology.h"
+#include "SparseSolver.h"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <deque>
+#include <limits>
+#include <sstream>
+#include <string>
+
+namespace omtparam
+{
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+using Complex = std::complex<double>;
+
+/// Angle opposite side a of a triangle with sides a, b, c (half-angle tangent
+/// formula: accurate for needles too). Returns false when the triangle
+/// inequality fails.
+inline bool CornerAngles(double a, double b, double c, double& ta, double& tb, double& tc)
+{
+  const double p = a + b + c;
+  const double ua = -a + b + c, ub = a - b + c, uc = a + b - c;
+  if (!(ua > 0.0 && ub > 0.0 && uc > 0.0 && p > 0.0) || !std::isfinite(p))
+  {
+    return false;
+  }
+  ta = 2.0 * std::atan(std::sqrt(ub * uc / (p * ua)));
+  tb = 2.0 * std::atan(std::sqrt(ua * uc / (p * ub)));
+  tc = 2.0 * std::atan(std::sqrt(ua * ub / (p * uc)));
+  return true;
+}
+
+/// Radius R of the circle in which chords of the given lengths subtend central
+/// angles summing to 2 pi, and those angles. When one chord is longer than
+/// the rest together can balance, it subtends the larger arc.
+void InscribedCentralAngles(const std::vector<double>& chords, std::vector<double>& angles)
+{
+  const size_t m = chords.size();
+  angles.assign(m, 2.0 * Pi / static_cast<double>(m));
+  size_t longest = 0;
+  for (size_t t = 1; t < m; ++t)
+  {
+    if (chords[t] > chords[longest])
+    {
+      longest = t;
+    }
+  }
+  const double half = 0.5 * chords[longest];
+  if (!(half > 0.0))
+  {
+    return;
+  }
+  auto sumAngles = [&](double R, bool big)
+  {
+    double s = 0.0;
+    for (size_t t = 0; t < m; ++t)
+    {
+      double c = 2.0 * std::asin(std::min(1.0, chords[t] / (2.0 * R)));
+      if (big && t == longest)
+      {
+        c = 2.0 * Pi - c;
+      }
+      s += c;
+    }
+    return s;
+  };
+  const bool big = sumAngles(half, false) < 2.0 * Pi;
+  // Bisection on log R: sum(R) - 2 pi changes sign once on (half, inf).
+  double lo = std::log(half), hi = std::log(half);
+  double span = 1.0;
+  while (true)
+  {
+    hi = std::log(half) + span;
+    const double s = sumAngles(std::exp(hi), big);
+    if (big ? s > 2.0 * Pi : s < 2.0 * Pi)
+    {
+      break;
+    }
+    span *= 2.0;
+    if (span > 1e3)
+    {
+      return;
+    }
+  }
+  for (int it = 0; it < 200 && hi - lo > 1e-15 * std::max(1.0, std::fabs(hi)); ++it)
+  {
+    const double mid = 0.5 * (lo + hi);
+    const double s = sumAngles(std::exp(mid), big);
+    const bool tooSmallR = big ? s < 2.0 * Pi : s > 2.0 * Pi;
+    (tooSmallR ? lo : hi) = mid;
+  }
+  const double R = std::exp(0.5 * (lo + hi));
+  for (size_t t = 0; t < m; ++t)
+  {
+    angles[t] = 2.0 * std::asin(std::min(1.0, chords[t] / (2.0 * R)));
+    if (big && t == longest)
+    {
+      angles[t] = 2.0 * Pi - angles[t];
+    }
+  }
+  // Remove the last rounding so that the angles total 2 pi exactly.
+  double s = 0.0;
+  for (double a : angles)
+  {
+    s += a;
+  }
+  for (double& a : angles)
+  {
+    a *= 2.0 * Pi / s;
+  }
+}
+
+/// The solver state: an intrinsic triangulation with its discrete conformal
+/// data, the conformal factors and the derived metric.
+class FlowSolver
+{
+public:
+  FlowSolver(const TriangleMesh& mesh, ConformalScheme scheme)
+    : Mesh(mesh)
+    , Scheme(scheme)
+    , T(mesh.NumberOfVertices(), mesh.F)
+  {
+    this->NV = mesh.NumberOfVertices();
+    this->NE = this->T.NumberOfEdges();
+    this->NH = this->T.NumberOfHalfedges();
+  }
+
+  Status Initialize(const std::vector<std::vector<int>>& loops);
+  bool Evaluate();
+  void ComputeFaceAngles(int f);
+  bool FaceJacobian(int f, double J[3][3]) const;
+  double EdgeWeight(int e) const;
+  int FlipToDelaunay();
+  void AssembleHessian(Eigen::SparseMatrix<double>& H, bool project) const;
+  void RuleTargets(Eigen::VectorXd& rule) const;
+  Eigen::VectorXd BoundaryTargets() const;
+  void SetBoundaryTargets(const Eigen::VectorXd& x);
+  std::vector<int> BoundaryOrder; // loop vertices, loop after loop
+  double IntrinsicRoundness() const;
+  double CurvatureError() const { return (this->K - this->Target).cwiseAbs().maxCoeff(); }
+  double Merit() const { return (this->K - this->Target).squaredNorm(); }
+  void ComputeLengths();
+  Status Layout(SparseCholeskySolver& solver, Eigen::MatrixXd& X) const;
+
+  double Length(int e, int i, int j) const
+  {
+    if (this->Scheme == ConformalScheme::CirclePacking)
+    {
+      const double ri = std::exp(this->U(i)), rj = std::exp(this->U(j));
+      const double l2 = ri * ri + rj * rj + 2.0 * ri * rj * this->Param[static_cast<size_t>(e)];
+      return l2 > 0.0 ? std::sqrt(l2) : std::numeric_limits<double>::quiet_NaN();
+    }
+    return this->Param[static_cast<size_t>(e)] * std::exp(0.5 * (this->U(i) + this->U(j)));
+  }
+  /// d l_e / d u_i for the edge e = (i, j) of current length l.
+  double LengthDerivative(int e, int i, int j, double l) const
+  {
+    if (this->Scheme == ConformalScheme::CirclePacking)
+    {
+      const double ri = std::exp(this->U(i)), rj = std::exp(this->U(j));
+      return (ri * ri + ri * rj * this->Param[static_cast<size_t>(e)]) / l;
+    }
+    return 0.5 * l;
+  }
+
+  const TriangleMesh& Mesh;
+  ConformalScheme Scheme;
+  IntrinsicTriangulation T;
+  int NV = 0, NE = 0, NH = 0;
+  std::vector<double> Param; // inversive distance (CirclePacking) or l0 (VertexScaling)
+  Eigen::VectorXd U;
+  std::vector<double> L;     // current edge lengths
+  std::vector<double> Theta; // corner angle at the tail of each half-edge
+  Eigen::VectorXd K;         // curvature (angle deficit / turning angle)
+  Eigen::VectorXd Target;
+  std::vector<char> Boundary;
+  std::vector<std::vector<int>> Loops;
+  std::vector<std::vector<int>> LoopEdges; // edge t joins Loops[l][t] and Loops[l][t + 1]
+  std::vector<double> LoopSign;            // +1 exterior, -1 inner
+  int Flips = 0;
+};
+
+Status FlowSolver::Initialize(const std::vector<std::vector<int>>& loops)
+{
+  const Eigen::MatrixXd& V = this->Mesh.V;
+  this->Boundary.assign(static_cast<size_t>(this->NV), 0);
+  // Outgoing boundary half-edge of every boundary vertex.
+  std::vector<int> outgoing(static_cast<size_t>(this->NV), -1);
+  int boundaryHalfedges = 0;
+  for (int h = 0; h < this->NH; ++h)
+  {
+    if (this->T.Twin(h) < 0)
+    {
+      outgoing[static_cast<size_t>(this->T.TailVertex(h))] = h;
+      ++boundaryHalfedges;
+    }
+  }
+  this->Loops = loops;
+  this->LoopEdges.assign(loops.size(), {});
+  size_t covered = 0;
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    const std::vector<int>& loop = loops[l];
+    if (loop.size() < 3)
+    {
+      return Status(StatusCode::InvalidParameter,
+        "boundary loop " + std::to_string(l) + " has fewer than 3 vertices");
+    }
+    for (size_t t = 0; t < loop.size(); ++t)
+    {
+      const int v = loop[t], w = loop[(t + 1) % loop.size()];
+      const int h = v >= 0 && v < this->NV ? outgoing[static_cast<size_t>(v)] : -1;
+      if (h < 0 || this->T.TipVertex(h) != w)
+      {
+        return Status(StatusCode::InvalidParameter,
+          "boundary loop " + std::to_string(l) +
+            " does not follow the mesh boundary with the surface on its left");
+      }
+      this->Boundary[static_cast<size_t>(v)] = 1;
+      this->LoopEdges[l].push_back(this->T.Edge(h));
+    }
+    covered += loop.size();
+    this->BoundaryOrder.insert(this->BoundaryOrder.end(), loop.begin(), loop.end());
+  }
+  if (static_cast<int>(covered) != boundaryHalfedges)
+  {
+    return Status(StatusCode::InvalidParameter,
+      "the boundary loops cover " + std::to_string(covered) + " of the " +
+        std::to_string(boundaryHalfedges) + " boundary edges");
+  }
+
+  // Input edge lengths.
+  std::vector<double> l0(static_cast<size_t>(this->NE));
+  for (int e = 0; e < this->NE; ++e)
+  {
+    int i, j;
+    this->T.EdgeVertices(e, i, j);
+    l0[static_cast<size_t>(e)] = (V.row(i) - V.row(j)).norm();
+  }
+  this->U = Eigen::VectorXd::Zero(this->NV);
+  if (this->Scheme == ConformalScheme::VertexScaling)
+  {
+    this->Param = l0;
+  }
+  else
+  {
+    // Radii: smallest circumradius of the incident faces (§3.1 step 1).
+    Eigen::VectorXd gamma =
+      Eigen::VectorXd::Constant(this->NV, std::numeric_limits<double>::infinity());
+    for (int f = 0; f < this->T.NumberOfFaces(); ++f)
+    {
+      const double a = l0[static_cast<size_t>(this->T.Edge(3 * f))];
+      const double b = l0[static_cast<size_t>(this->T.Edge(3 * f + 1))];
+      const double c = l0[static_cast<size_t>(this->T.Edge(3 * f + 2))];
+      const double p = a + b + c;
+      const double q = (-a + b + c) * (a - b + c) * (a + b - c) * p;
+      if (!(q > 0.0))
+      {
+        continue;
+      }
+      const double R = a * b * c / std::sqrt(q); // abc / (4 area)
+      for (int k = 0; k < 3; ++k)
+      {
+        const int v = this->T.TailVertex(3 * f + k);
+        gamma(v) = std::min(gamma(v), R);
+      }
+    }
+    for (int v = 0; v < this->NV; ++v)
+    {
+      if (!std::isfinite(gamma(v)))
+      {
+        return Status(StatusCode::NumericalFailure,
+          "vertex " + std::to_string(v) +
+            " has only degenerate (zero-area) faces: remove them (e.g. vtkCleanPolyData)");
+      }
+      this->U(v) = std::log(gamma(v));
+    }
+    this->Param.resize(static_cast<size_t>(this->NE));
+    for (int e = 0; e < this->NE; ++e)
+    {
+      int i, j;
+      this->T.EdgeVertices(e, i, j);
+      const double ri = gamma(i), rj = gamma(j), l = l0[static_cast<size_t>(e)];
+      this->Param[static_cast<size_t>(e)] = (l * l - ri * ri - rj * rj) / (2.0 * ri * rj);
+    }
+  }
+  this->L.assign(static_cast<size_t>(this->NE), 0.0);
+  this->Theta.assign(static_cast<size_t>(this->NH), 0.0);
+  this->K = Eigen::VectorXd::Zero(this->NV);
+  this->Target = Eigen::VectorXd::Zero(this->NV);
+  if (!this->Evaluate())
+  {
+    int degenerate = 0;
+    for (int f = 0; f < this->T.NumberOfFaces(); ++f)
+    {
+      double ta, tb, tc;
+      if (!CornerAngles(this->L[static_cast<size_t>(this->T.Edge(3 * f + 1))],
+            this->L[static_cast<size_t>(this->T.Edge(3 * f + 2))],
+            this->L[static_cast<size_t>(this->T.Edge(3 * f))], ta, tb, tc))
+      {
+        ++degenerate;
+      }
+    }
+    return Status(StatusCode::NumericalFailure,
+      std::to_string(degenerate) +
+        " degenerate (zero-area) faces: remove them first (e.g. vtkCleanPolyData with a "
+        "tolerance)");
+  }
+  return Status::Success();
+}
+
+void FlowSolver::ComputeLengths()
+{
+  for (int e = 0; e < this->NE; ++e)
+  {
+    int i, j;
+    this->T.EdgeVertices(e, i, j);
+    this->L[static_cast<size_t>(e)] = this->Length(e, i, j);
+  }
+}
+
+// Corner c of face f is the tail of half-edge 3f + c; the side opposite it is
+// the half-edge 3f + (c + 1) % 3.
+void FlowSolver::ComputeFaceAngles(int f)
+{
+  const double l0 = this->L[static_cast<size_t>(this->T.Edge(3 * f))];
+  const double l1 = this->L[static_cast<size_t>(this->T.Edge(3 * f + 1))];
+  const double l2 = this->L[static_cast<size_t>(this->T.Edge(3 * f + 2))];
+  double t0 = 0, t1 = 0, t2 = 0;
+  if (!CornerAngles(l1, l2, l0, t0, t1, t2))
+  {
+    t0 = t1 = t2 = std::numeric_limits<double>::quiet_NaN();
+  }
+  this->Theta[static_cast<size_t>(3 * f)] = t0;
+  this->Theta[static_cast<size_t>(3 * f + 1)] = t1;
+  this->Theta[static_cast<size_t>(3 * f + 2)] = t2;
+}
+
+bool FlowSolver::Evaluate()
+{
+  this->ComputeLengths();
+  const int nf = this->T.NumberOfFaces();
+  bool valid = true;
+  for (int f = 0; f < nf; ++f)
+  {
+    this->ComputeFaceAngles(f);
+    valid = valid && std::isfinite(this->Theta[static_cast<size_t>(3 * f)]);
+  }
+  if (!valid)
+  {
+    return false;
+  }
+  for (int v = 0; v < this->NV; ++v)
+  {
+    this->K(v) = this->Boundary[static_cast<size_t>(v)] ? Pi : 2.0 * Pi;
+  }
+  for (int h = 0; h < this->NH; ++h)
+  {
+    this->K(this->T.TailVertex(h)) -= this->Theta[static_cast<size_t>(h)];
+  }
+  return true;
+}
+
+// J[c][x] = d theta_c / d u_x for the corners of face f, from
+// d theta_c = l_c / (2 A) (d l_c - cos theta_{c+2} d l_{c+1} - cos theta_{c+1} d l_{c+2}),
+// l_c being the side opposite corner c.
+bool FlowSolver::FaceJacobian(int f, double J[3][3]) const
+{
+  int v[3];
+  int e[3];
+  double l[3], th[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    v[c] = this->T.TailVertex(3 * f + c);
+    e[c] = this->T.Edge(3 * f + (c + 1) % 3); // side opposite corner c
+    th[c] = this->Theta[static_cast<size_t>(3 * f + c)];
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    l[c] = this->L[static_cast<size_t>(e[c])];
+  }
+  const double area = 0.5 * l[1] * l[2] * std::sin(th[0]);
+  if (!(area > 0.0))
+  {
+    return false;
+  }
+  // N[s][x] = d l_s / d u_x: side s joins corners s+1 and s+2.
+  double N[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
+  for (int s = 0; s < 3; ++s)
+  {
+    const int a = (s + 1) % 3, b = (s + 2) % 3;
+    N[s][a] = this->LengthDerivative(e[s], v[a], v[b], l[s]);
+    N[s][b] = this->LengthDerivative(e[s], v[b], v[a], l[s]);
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    const double g = l[c] / (2.0 * area);
+    const double m0 = g, m1 = -g * std::cos(th[(c + 2) % 3]), m2 = -g * std::cos(th[(c + 1) % 3]);
+    for (int x = 0; x < 3; ++x)
+    {
+      J[c][x] = m0 * N[c][x] + m1 * N[(c + 1) % 3][x] + m2 * N[(c + 2) % 3][x];
+    }
+  }
+  // Symmetric in theory (the energy exists); symmetrise the rounding.
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int b = a + 1; b < 3; ++b)
+    {
+      const double s = 0.5 * (J[a][b] + J[b][a]);
+      J[a][b] = J[b][a] = s;
+    }
+  }
+  return true;
+}
+
+// Weight -dK_i/du_j of edge e = (i, j): the power-dual-edge ratio |e*| / |e|
+// of eq. 7 (cotangent weight for vertex scaling). Negative = not (power-)Delaunay.
+double FlowSolver::EdgeWeight(int e) const
+{
+  double w = 0.0;
+  const int h = this->T.EdgeHalfedgeOf(e);
+  for (int side = 0; side < 2; ++side)
+  {
+    const int g = side == 0 ? h : this->T.Twin(h);
+    if (g < 0)
+    {
+      continue;
+    }
+    double J[3][3];
+    if (!this->FaceJacobian(IntrinsicTriangulation::Face(g), J))
+    {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+    const int c = g % 3, d = (g + 1) % 3; // corners at the ends of g
+    w += J[c][d];
+  }
+  return w;
+}
+
+int FlowSolver::FlipToDelaunay()
+{
+  std::deque<int> queue;
+  std::vector<char> queued(static_cast<size_t>(this->NE), 0);
+  for (int e = 0; e < this->NE; ++e)
+  {
+    if (!this->T.IsBoundaryEdge(e))
+    {
+      queue.push_back(e);
+      queued[static_cast<size_t>(e)] = 1;
+    }
+  }
+  int flips = 0;
+  const long long cap = 20LL * this->NE + 1000;
+  while (!queue.empty() && flips < cap)
+  {
+    const int e = queue.front();
+    queue.pop_front();
+    queued[static_cast<size_t>(e)] = 0;
+    const int h = this->T.EdgeHalfedgeOf(e);
+    const int t = this->T.Twin(h);
+    if (t < 0)
+    {
+      continue;
+    }
+    const int h1 = IntrinsicTriangulation::Next(h), h2 = IntrinsicTriangulation::Prev(h);
+    const int t1 = IntrinsicTriangulation::Next(t), t2 = IntrinsicTriangulation::Prev(t);
+    const int k = this->T.TailVertex(h2), l = this->T.TailVertex(t2);
+    if (k == l)
+    {
+      continue;
+    }
+    const double lij = this->L[static_cast<size_t>(e)];
+    const double ljk = this->L[static_cast<size_t>(this->T.Edge(h1))];
+    const double lki = this->L[static_cast<size_t>(this->T.Edge(h2))];
+    const double lil = this->L[static_cast<size_t>(this->T.Edge(t1))];
+    const double llj = this->L[static_cast<size_t>(this->T.Edge(t2))];
+    double newLength = 0.0;
+    if (this->Scheme == ConformalScheme::VertexScaling)
+    {
+      // Delaunay test valid for any Penner lengths (cos alpha + cos beta >= 0 on
+      // Euclidean triangles), Ptolemy update of the flipped edge.
+      const double c0 = (ljk * ljk + lki * lki - lij * lij) / (ljk * lki);
+      const double c1 = (lil * lil + llj * llj - lij * lij) / (lil * llj);
+      if (!(c0 + c1 < -1e-12))
+      {
+        continue;
+      }
+      newLength = (lki * llj + ljk * lil) / lij;
+      if (!this->T.Flip(e))
+      {
+        continue;
+      }
+      this->Param[static_cast<size_t>(e)] = newLength * std::exp(-0.5 * (this->U(k) + this->U(l)));
+    }
+    else
+    {
+      const double w = this->EdgeWeight(e);
+      if (!(w < -1e-12 * (1.0 + std::fabs(w))))
+      {
+        continue;
+      }
+      // Only a convex quadrilateral can be flipped.
+      const double ai = this->Theta[static_cast<size_t>(h)] + this->Theta[static_cast<size_t>(t1)];
+      const double aj = this->Theta[static_cast<size_t>(h1)] + this->Theta[static_cast<size_t>(t)];
+      if (!(ai < Pi - 1e-9 && aj < Pi - 1e-9))
+      {
+        continue;
+      }
+      const double l2 = lki * lki + lil * lil - 2.0 * lki * lil * std::cos(ai);
+      newLength = std::sqrt(std::max(l2, 0.0));
+      if (!this->T.Flip(e))
+      {
+        continue;
+      }
+      const double rk = std::exp(this->U(k)), rl = std::exp(this->U(l));
+      this->Param[static_cast<size_t>(e)] =
+        (newLength * newLength - rk * rk - rl * rl) / (2.0 * rk * rl);
+      newLength = this->Length(e, k, l);
+    }
+    this->L[static_cast<size_t>(e)] = newLength;
+    ++flips;
+    const int hn = this->T.EdgeHalfedgeOf(e);
+    const int tn = this->T.Twin(hn);
+    this->ComputeFaceAngles(IntrinsicTriangulation::Face(hn));
+    this->ComputeFaceAngles(IntrinsicTriangulation::Face(tn));
+    for (int g : { IntrinsicTriangulation::Next(hn), IntrinsicTriangulation::Prev(hn),
+           IntrinsicTriangulation::Next(tn), IntrinsicTriangulation::Prev(tn) })
+    {
+      const int eg = this->T.Edge(g);
+      if (!queued[static_cast<size_t>(eg)] && !this->T.IsBoundaryEdge(eg))
+      {
+        queued[static_cast<size_t>(eg)] = 1;
+        queue.push_back(eg);
+      }
+    }
+  }
+  this->Flips += flips;
+  return flips;
+}
+
+// H = dK/du, lower triangle. The entry of edge (i, j) is -w_ij, the diagonal
+// the sum of the weights (eq. 7).
+void FlowSolver::AssembleHessian(Eigen::SparseMatrix<double>& H, bool project) const
+{
+  std::vector<Eigen::Triplet<double>> entries;
+  const int nf = this->T.NumberOfFaces();
+  entries.reserve(static_cast<size_t>(6 * nf));
+  for (int f = 0; f < nf; ++f)
+  {
+    double J[3][3];
+    if (!this->FaceJacobian(f, J))
+    {
+      continue;
+    }
+    int v[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      v[c] = this->T.TailVertex(3 * f + c);
+    }
+    if (project)
+    {
+      // Per-triangle projection onto the positive semi-definite cone
+      // (projected Newton): -J with negative eigenvalues clamped to zero.
+      Eigen::Matrix3d M;
+      for (int a = 0; a < 3; ++a)
+      {
+        for (int b = 0; b < 3; ++b)
+        {
+          M(a, b) = -J[a][b];
+        }
+      }
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+      eig.computeDirect(M);
+      if (eig.eigenvalues().minCoeff() < 0.0)
+      {
+        const Eigen::Vector3d lambda = eig.eigenvalues().cwiseMax(0.0);
+        M = eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
+        for (int a = 0; a < 3; ++a)
+        {
+          for (int b = 0; b < 3; ++b)
+          {
+            J[a][b] = -M(a, b);
+          }
+        }
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      entries.emplace_back(v[a], v[a], -J[a][a]);
+      for (int b = a + 1; b < 3; ++b)
+      {
+        entries.emplace_back(std::max(v[a], v[b]), std::min(v[a], v[b]), -J[a][b]);
+      }
+    }
+  }
+  H.resize(this->NV, this->NV);
+  H.setFromTriplets(entries.begin(), entries.end());
+}
+
+// The targets of the inscribed-polygon rule for the current boundary lengths,
+// in BoundaryOrder.
+void FlowSolver::RuleTargets(Eigen::VectorXd& rule) const
+{
+  rule.resize(static_cast<Eigen::Index>(this->BoundaryOrder.size()));
+  std::vector<double> chords, angles;
+  Eigen::Index offset = 0;
+  for (size_t l = 0; l < this->Loops.size(); ++l)
+  {
+    const size_t m = this->Loops[l].size();
+    chords.resize(m);
+    for (size_t t = 0; t < m; ++t)
+    {
+      chords[t] = this->L[static_cast<size_t>(this->LoopEdges[l][t])];
+    }
+    InscribedCentralAngles(chords, angles);
+    for (size_t t = 0; t < m; ++t)
+    {
+      rule(offset + static_cast<Eigen::Index>(t)) =
+        this->LoopSign[l] * 0.5 * (angles[(t + m - 1) % m] + angles[t]);
+    }
+    offset += static_cast<Eigen::Index>(m);
+  }
+}
+
+Eigen::VectorXd FlowSolver::BoundaryTargets() const
+{
+  Eigen::VectorXd x(static_cast<Eigen::Index>(this->BoundaryOrder.size()));
+  for (size_t b = 0; b < this->BoundaryOrder.size(); ++b)
+  {
+    x(static_cast<Eigen::Index>(b)) = this->Target(this->BoundaryOrder[b]);
+  }
+  return x;
+}
+
+void FlowSolver::SetBoundaryTargets(const Eigen::VectorXd& x)
+{
+  for (size_t b = 0; b < this->BoundaryOrder.size(); ++b)
+  {
+    this->Target(this->BoundaryOrder[b]) = x(static_cast<Eigen::Index>(b));
+  }
+}
+
+// Develops each boundary loop from its edge lengths and turning angles (no
+// layout of the interior needed) and measures how far it is from its fitted circle.
+double FlowSolver::IntrinsicRoundness() const
+{
+  double worst = 0.0;
+  for (size_t l = 0; l < this->Loops.size(); ++l)
+  {
+    const std::vector<int>& loop = this->Loops[l];
+    const size_t m = loop.size();
+    Eigen::MatrixXd P(static_cast<Eigen::Index>(m), 2);
+    Complex p(0.0, 0.0), dir(1.0, 0.0);
+    double heading = 0.0;
+    for (size_t t = 0; t < m; ++t)
+    {
+      P(static_cast<Eigen::Index>(t), 0) = p.real();
+      P(static_cast<Eigen::Index>(t), 1) = p.imag();
+      p += this->L[static_cast<size_t>(this->LoopEdges[l][t])] * dir;
+      heading += this->K(loop[(t + 1) % m]);
+      dir = std::polar(1.0, heading);
+    }
+    Eigen::Vector2d center;
+    double radius;
+    FitCircle(P, center, radius);
+    double r = 0.0;
+    for (Eigen::Index t = 0; t < P.rows(); ++t)
+    {
+      r = std::max(r, std::fabs((P.row(t).transpose() - center).norm() - radius));
+    }
+    // Closing gap of the developed polygon counts too.
+    r = std::max(r, std::abs(p));
+    worst = std::max(worst, r / radius);
+  }
+  return worst;
+}
+
+Status FlowSolver::Layout(SparseCholeskySolver& solver, Eigen::MatrixXd& X) const
+{
+  const int nf = this->T.NumberOfFaces();
+  // Direction (unit complex) of the first half-edge of every face, by a
+  // breadth-first walk; the directions of the other half-edges follow from the
+  // corner angles.
+  std::vector<Complex> dir(static_cast<size_t>(nf), Complex(0.0, 0.0));
+  std::vector<char> seen(static_cast<size_t>(nf), 0);
+  auto halfedgeDirection = [&](int h)
+  {
+    const int f = h / 3, s = h % 3;
+    double turn = 0.0;
+    for (int q = 1; q <= s; ++q)
+    {
+      turn += Pi - this->Theta[static_cast<size_t>(3 * f + q)];
+    }
+    return dir[static_cast<size_t>(f)] * std::polar(1.0, turn);
+  };
+  std::deque<int> queue;
+  dir[0] = Complex(1.0, 0.0);
+  seen[0] = 1;
+  queue.push_back(0);
+  while (!queue.empty())
+  {
+    const int f = queue.front();
+    queue.pop_front();
+    for (int s = 0; s < 3; ++s)
+    {
+      const int h = 3 * f + s;
+      const int t = this->T.Twin(h);
+      if (t < 0 || seen[static_cast<size_t>(t / 3)])
+      {
+        continue;
+      }
+      const int g = t / 3;
+      // Direction of t is minus that of h; back out the first half-edge of g.
+      dir[static_cast<size_t>(g)] = Complex(1.0, 0.0);
+      const Complex rel = halfedgeDirection(t); // relative to dir[g] = 1
+      dir[static_cast<size_t>(g)] = -halfedgeDirection(h) / rel;
+      dir[static_cast<size_t>(g)] /= std::abs(dir[static_cast<size_t>(g)]);
+      seen[static_cast<size_t>(g)] = 1;
+      queue.push_back(g);
+    }
+  }
+  // Least squares: sum over half-edges h = (i -> j) of |x_j - x_i - v_h|^2.
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<size_t>(2 * this->NH));
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(this->NV, 2);
+  for (int h = 0; h < this->NH; ++h)
+  {
+    const double l = this->L[static_cast<size_t>(this->T.Edge(h))];
+    const Complex v = l * halfedgeDirection(h);
+    // Uniform weights: the data are consistent up to the curvature residual,
+    // and lengths can span many orders of magnitude (weights 1 / l^2 would make
+    // the system hopelessly ill-conditioned).
+    const double w = 1.0;
+    const int i = this->T.TailVertex(h), j = this->T.TipVertex(h);
+    entries.emplace_back(i, i, w);
+    entries.emplace_back(j, j, w);
+    entries.emplace_back(std::max(i, j), std::min(i, j), -w);
+    b(j, 0) += w * v.real();
+    b(j, 1) += w * v.imag();
+    b(i, 0) -= w * v.real();
+    b(i, 1) -= w * v.imag();
+  }
+  Eigen::SparseMatrix<double> A(this->NV, this->NV);
+  A.setFromTriplets(entries.begin(), entries.end());
+  Status status = solver.Factorize(A);
+  if (!status.Ok())
+  {
+    return status;
+  }
+  X = solver.Solve(b);
+  // Iterative refinement: the lengths may span many orders of magnitude.
+  for (int it = 0; it < 2; ++it)
+  {
+    const Eigen::MatrixXd r = b - A.selfadjointView<Eigen::Lower>() * X;
+    X += solver.Solve(r);
+  }
+  return Status::Success();
+}
+
+/// Disk automorphism z -> (z - a) / (1 - conj(a) z) applied to every row.
+void ApplyDiskAutomorphism(Eigen::MatrixXd& X, Complex a)
+{
+  for (Eigen::Index i = 0; i < X.rows(); ++i)
+  {
+    const Complex z(X(i, 0), X(i, 1));
+    const Complex w = (z - a) / (1.0 - std::conj(a) * z);
+    X(i, 0) = w.real();
+    X(i, 1) = w.imag();
+  }
+}
+
+/// Moves the weighted centroid of the points to the origin by disk automorphisms.
+void CenterByDiskAutomorphism(Eigen::MatrixXd& X, const Eigen::VectorXd& weights)
+{
+  const double total = weights.sum();
+  for (int it = 0; it < 100; ++it)
+  {
+    Complex c(0.0, 0.0), m2(0.0, 0.0);
+    for (Eigen::Index i = 0; i < X.rows(); ++i)
+    {
+      const Complex z(X(i, 0), X(i, 1));
+      c += weights(i) * z;
+      m2 += weights(i) * z * z;
+    }
+    c /= total;
+    m2 /= total;
+    if (std::abs(c) < 1e-15)
+    {
+      break;
+    }
+    // Centroid after phi_a is about c - a + conj(a) m2: solve a - m2 conj(a) = c.
+    // Writing a = x + i y gives a real 2 by 2 system.
+    Eigen::Matrix2d M;
+    M << 1.0 - m2.real(), -m2.imag(), -m2.imag(), 1.0 + m2.real();
+    Eigen::Vector2d rhs(c.real(), c.imag());
+    Eigen::Vector2d xy = M.fullPivLu().solve(rhs);
+    Complex a(xy(0), xy(1));
+    if (!std::isfinite(std::abs(a)))
+    {
+      a = c;
+    }
+    const double limit = 0.5;
+    if (std::abs(a) > limit)
+    {
+      a *= limit / std::abs(a);
+    }
+    ApplyDiskAutomorphism(X, a);
+  }
+}
+
+/// Anderson (type II) step for the fixed point x = G(x) from the history
+/// x_0..x_k, G(x_0)..G(x_k): x_{k+1} = G(x_k) - dG gamma, gamma minimising
+/// |f_k - dF gamma| with f = G(x) - x. The weights of the combination sum to
+/// one, so every loop keeps its total turning. Falls back to G(x_k) when the
+/// combination would ask for turning angles beyond +-pi/2.
+Eigen::VectorXd AndersonStep(
+  const std::vector<Eigen::VectorXd>& X, const std::vector<Eigen::VectorXd>& G)
+{
+  const int k = static_cast<int>(X.size()) - 1;
+  const Eigen::VectorXd fk = G[static_cast<size_t>(k)] - X[static_cast<size_t>(k)];
+  if (k == 0)
+  {
+    return G[0];
+  }
+  Eigen::MatrixXd dF(fk.size(), k), dG(fk.size(), k);
+  for (int q = 0; q < k; ++q)
+  {
+    const Eigen::VectorXd f0 = G[static_cast<size_t>(q)] - X[static_cast<size_t>(q)];
+    const Eigen::VectorXd f1 = G[static_cast<size_t>(q + 1)] - X[static_cast<size_t>(q + 1)];
+    dF.col(q) = f1 - f0;
+    dG.col(q) = G[static_cast<size_t>(q + 1)] - G[static_cast<size_t>(q)];
+  }
+  const Eigen::VectorXd gamma = dF.colPivHouseholderQr().solve(fk);
+  Eigen::VectorXd next = G[static_cast<size_t>(k)] - dG * gamma;
+  if (!next.allFinite() || next.cwiseAbs().maxCoeff() > 0.5 * Pi)
+  {
+    return G[static_cast<size_t>(k)];
+  }
+  return next;
+}
+
+} // namespace
+
+const char* ConformalSchemeName(ConformalScheme scheme)
+{
+  return scheme == ConformalScheme::CirclePacking ? "CirclePacking" : "VertexScaling";
+}
+
+void FitCircle(const Eigen::MatrixXd& P, Eigen::Vector2d& center, double& radius)
+{
+  const Eigen::Index n = P.rows();
+  const Eigen::Vector2d mean = P.leftCols(2).colwise().mean().transpose();
+  // Algebraic (Kasa) fit on centred points: x^2 + y^2 + D x + E y + F = 0.
+  Eigen::MatrixXd A(n, 3);
+  Eigen::VectorXd rhs(n);
+  double scale = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    scale = std::max(scale, (P.row(i).head(2).transpose() - mean).norm());
+  }
+  if (!(scale > 0.0))
+  {
+    center = mean;
+    radius = 0.0;
+    return;
+  }
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    const Eigen::Vector2d q = (P.row(i).head(2).transpose() - mean) / scale;
+    A(i, 0) = q.x();
+    A(i, 1) = q.y();
+    A(i, 2) = 1.0;
+    rhs(i) = -q.squaredNorm();
+  }
+  const Eigen::Vector3d s = A.colPivHouseholderQr().solve(rhs);
+  Eigen::Vector2d c(-0.5 * s(0), -0.5 * s(1));
+  double r = std::sqrt(std::max(0.0, c.squaredNorm() - s(2)));
+  // Geometric refinement (Gauss-Newton on sum (|q - c| - r)^2).
+  for (int it = 0; it < 5; ++it)
+  {
+    Eigen::MatrixXd G(n, 3);
+    Eigen::VectorXd res(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      const Eigen::Vector2d q = (P.row(i).head(2).transpose() - mean) / scale;
+      const Eigen::Vector2d d = q - c;
+      const double dn = d.norm();
+      if (!(dn > 0.0))
+      {
+        G.row(i).setZero();
+        res(i) = 0.0;
+        continue;
+      }
+      G(i, 0) = -d.x() / dn;
+      G(i, 1) = -d.y() / dn;
+      G(i, 2) = -1.0;
+      res(i) = dn - r;
+    }
+    const Eigen::Vector3d step = G.colPivHouseholderQr().solve(-res);
+    c += step.head(2);
+    r += step(2);
+    if (step.norm() < 1e-15)
+    {
+      break;
+    }
+  }
+  center = mean + scale * c;
+  radius = scale * r;
+}
+
+double LoopRoundness(const Eigen::MatrixXd& UV, const std::vector<int>& loop)
+{
+  Eigen::MatrixXd P(static_cast<Eigen::Index>(loop.size()), 2);
+  for (size_t t = 0; t < loop.size(); ++t)
+  {
+    P.row(static_cast<Eigen::Index>(t)) = UV.row(loop[t]).head(2);
+  }
+  Eigen::Vector2d center;
+  double radius;
+  FitCircle(P, center, radius);
+  double r = 0.0;
+  for (Eigen::Index t = 0; t < P.rows(); ++t)
+  {
+    r = std::max(r, std::fabs((P.row(t).transpose() - center).norm() - radius));
+  }
+  return radius > 0.0 ? r / radius : std::numeric_limits<double>::infinity();
+}
+
+Status ComputeCircleDomainMap(const TriangleMesh& mesh,
+  const std::vector<std::vector<int>>& boundaryLoops, const RicciFlowOptions& options,
+  RicciFlowResult* result)
+{
+  const auto start = std::chrono::steady_clock::now();
+  auto seconds = [&start]()
+  { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  if (!result)
+  {
+    return Status(StatusCode::InvalidParameter, "ComputeCircleDomainMap: no result given");
+  }
+  *result = RicciFlowResult();
+  if (mesh.NumberOfVertices() < 3 || mesh.NumberOfFaces() < 1 || mesh.V.cols() < 2 ||
+    mesh.F.cols() != 3)
+  {
+    return Status(StatusCode::EmptyInput, "the mesh has no triangles");
+  }
+  if (boundaryLoops.empty())
+  {
+    return Status(StatusCode::NoBoundary,
+      "the surface has no boundary loop: cut it open (a poly-annulus needs one or more)");
+  }
+  if (!(options.CurvatureTolerance > 0.0) || !(options.RoundnessTolerance > 0.0) ||
+    options.MaximumNewtonIterations < 1 || options.MaximumOuterIterations < 0)
+  {
+    return Status(
+      StatusCode::InvalidParameter, "tolerances must be positive and iteration limits at least 1");
+  }
+  const int loopsCount = static_cast<int>(boundaryLoops.size());
+  int exterior = options.ExteriorLoop;
+  if (exterior < 0)
+  {
+    exterior = LongestBoundaryLoop(mesh.V, boundaryLoops);
+  }
+  if (exterior < 0 || exterior >= loopsCount)
+  {
+    return Status(StatusCode::InvalidParameter,
+      "exterior loop " + std::to_string(options.ExteriorLoop) + " does not exist (the mesh has " +
+        std::to_string(loopsCount) + " boundary loops)");
+  }
+  result->ExteriorLoop = exterior;
+  auto progress = [&options](double fraction, const char* phase)
+  { return !options.Progress || options.Progress(std::min(1.0, std::max(0.0, fraction)), phase); };
+
+  FlowSolver solver(mesh, options.Scheme);
+  Status status = solver.Initialize(boundaryLoops);
+  if (!status.Ok())
+  {
+    return status;
+  }
+  solver.LoopSign.assign(boundaryLoops.size(), -1.0);
+  solver.LoopSign[static_cast<size_t>(exterior)] = 1.0;
+  if (options.Scheme == ConformalScheme::VertexScaling)
+  {
+    solver.FlipToDelaunay();
+  }
+  if (!solver.Evaluate())
+  {
+    return Status(StatusCode::NumericalFailure, "invalid triangle after the initial edge flips");
+  }
+  {
+    Eigen::VectorXd rule;
+    solver.RuleTargets(rule);
+    solver.SetBoundaryTargets(rule);
+  }
+  // Outer iterations: x = boundary targets, G(x) = rule targets after Newton
+  // converged for x. Anderson acceleration of this fixed-point iteration (the
+  // plain iteration is slow, and on annuli it oscillates in the mode that
+  // moves a hole).
+  const int history = 6;
+  std::vector<Eigen::VectorXd> historyX, historyG;
+
+  SparseCholeskySolver cholesky;
+  cholesky.SetPinned({ 0 });
+  Eigen::SparseMatrix<double> H;
+  const double tol = options.CurvatureTolerance;
+  const double initialError = std::max(solver.CurvatureError(), 10.0 * tol);
+  int newton = 0, outer = 0, factorizations = 0;
+  bool needFactorization = true;
+  double checkpointMerit = std::numeric_limits<double>::infinity();
+  int checkpointStep = 0;
+  bool projected = false;
+  bool flippedForValidity = false;
+  double error = solver.CurvatureError();
+  bool converged = false;
+  auto fill = [&]()
+  {
+    result->NewtonIterations = newton;
+    result->Factorizations = factorizations;
+    result->OuterIterations = outer;
+    result->EdgeFlips = solver.Flips;
+    result->CurvatureError = error;
+    result->Seconds = seconds();
+  };
+  while (true)
+  {
+    error = solver.CurvatureError();
+    const double fraction =
+      0.9 * std::log(initialError / std::max(error, tol)) / std::log(initialError / tol);
+    if (!progress(fraction, "Ricci flow"))
+    {
+      fill();
+      return Status(StatusCode::Aborted, "aborted by the user");
+    }
+    if (error <= tol)
+    {
+      const double roundness = solver.IntrinsicRoundness();
+      if (roundness <= 0.5 * options.RoundnessTolerance)
+      {
+        converged = true;
+        break;
+      }
+      if (outer >= options.MaximumOuterIterations)
+      {
+        break;
+      }
+      const Eigen::VectorXd x = solver.BoundaryTargets();
+      Eigen::VectorXd g;
+      solver.RuleTargets(g);
+      historyX.push_back(x);
+      historyG.push_back(g);
+      if (static_cast<int>(historyX.size()) > history + 1)
+      {
+        historyX.erase(historyX.begin());
+        historyG.erase(historyG.begin());
+      }
+      solver.SetBoundaryTargets(AndersonStep(historyX, historyG));
+      ++outer;
+      checkpointMerit = std::numeric_limits<double>::infinity();
+      checkpointStep = newton;
+      continue;
+    }
+    if (newton >= options.MaximumNewtonIterations)
+    {
+      break;
+    }
+    // Stall guard: 25 Newton steps without a 10 % reduction of the residual.
+    if (solver.Merit() < 0.81 * checkpointMerit)
+    {
+      checkpointMerit = solver.Merit();
+      checkpointStep = newton;
+    }
+    else if (newton - checkpointStep >= 25)
+    {
+      fill();
+      std::ostringstream msg;
+      msg << "Ricci flow stalled at curvature error " << error << " after " << newton
+          << " Newton steps (" << ConformalSchemeName(options.Scheme)
+          << " has no valid metric with these targets nearby; try the other scheme)";
+      return Status(StatusCode::NotConverged, msg.str());
+    }
+    ++newton;
+    const int flipsBefore = solver.Flips;
+    const bool fresh = needFactorization;
+    if (fresh)
+    {
+      // Exact Hessian first; where the circle packing energy is not convex
+      // (obtuse or nested vertex circles) the per-triangle projected one.
+      projected = false;
+      solver.AssembleHessian(H, false);
+      status = cholesky.Factorize(H);
+      if (!status.Ok())
+      {
+        projected = true;
+        solver.AssembleHessian(H, true);
+        status = cholesky.Factorize(H);
+      }
+      for (double shift = 1e-10; !status.Ok() && shift < 1e3; shift *= 100.0)
+      {
+        status = cholesky.Factorize(H, shift * H.diagonal().cwiseAbs().mean());
+      }
+      if (!status.Ok())
+      {
+        fill();
+        return status;
+      }
+      ++factorizations;
+      needFactorization = false;
+    }
+    const Eigen::VectorXd rhs = solver.Target - solver.K;
+    const Eigen::VectorXd delta = cholesky.Solve(rhs).col(0);
+    const Eigen::VectorXd u0 = solver.U;
+    const double merit0 = solver.Merit();
+    double step = 1.0;
+    bool accepted = false;
+    // A step with a reused (stale) factorization gets two trials; then the
+    // Hessian is refactorized.
+    const int trials = fresh ? 60 : 2;
+    // Directional derivative of the energy (gradient K - Kbar) along delta.
+    const double slope0 = (solver.K - solver.Target).dot(delta);
+    bool invalidSeen = false;
+    for (int trial = 0; trial < trials; ++trial, step *= 0.5)
+    {
+      if (projected)
+      {
+        // Energy decrease by Simpson's rule on the slope at 0, t/2, t.
+        solver.U = u0 + 0.5 * step * delta;
+        if (!solver.Evaluate())
+        {
+          invalidSeen = true;
+          continue;
+        }
+        const double slopeMid = (solver.K - solver.Target).dot(delta);
+        solver.U = u0 + step * delta;
+        if (!solver.Evaluate())
+        {
+          invalidSeen = true;
+          continue;
+        }
+        const double slope1 = (solver.K - solver.Target).dot(delta);
+        const double decrease = step / 6.0 * (slope0 + 4.0 * slopeMid + slope1);
+        if (decrease <= 1e-4 * step * slope0)
+        {
+          accepted = true;
+          break;
+        }
+        continue;
+      }
+      solver.U = u0 + step * delta;
+      if (options.Scheme == ConformalScheme::VertexScaling)
+      {
+        solver.ComputeLengths();
+        solver.FlipToDelaunay();
+      }
+      const bool valid = solver.Evaluate();
+      invalidSeen = invalidSeen || !valid;
+      if (valid && solver.Merit() <= (1.0 - 1e-4 * step) * merit0)
+      {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted && invalidSeen && options.Scheme == ConformalScheme::CirclePacking &&
+      !flippedForValidity)
+    {
+      // A triangle would break the triangle inequality: make the triangulation
+      // power-Delaunay at the current (valid) metric and take a new direction.
+      solver.U = u0;
+      solver.Evaluate();
+      flippedForValidity = true;
+      if (solver.FlipToDelaunay() > 0)
+      {
+        solver.Evaluate();
+        needFactorization = true;
+        continue;
+      }
+    }
+    if (!accepted && !fresh)
+    {
+      solver.U = u0;
+      if (options.Scheme == ConformalScheme::VertexScaling)
+      {
+        solver.ComputeLengths();
+        solver.FlipToDelaunay();
+      }
+      solver.Evaluate();
+      needFactorization = true;
+      continue;
+    }
+    if (!accepted)
+    {
+      solver.U = u0;
+      solver.Evaluate();
+      error = solver.CurvatureError();
+      fill();
+      return Status(StatusCode::NotConverged,
+        "Ricci flow line search failed at curvature error " + std::to_string(error));
+    }
+    flippedForValidity = false;
+    if (options.Scheme == ConformalScheme::CirclePacking && invalidSeen)
+    {
+      // The step was cut short by a triangle about to degenerate: flip.
+      if (solver.FlipToDelaunay() > 0)
+      {
+        solver.Evaluate();
+        needFactorization = true;
+      }
+    }
+    // Reuse the factorization while it gives fast (near-Newton) reduction.
+    if (solver.Merit() > 1e-2 * merit0 || solver.Flips != flipsBefore)
+    {
+      needFactorization = true;
+    }
+  }
+  error = solver.CurvatureError();
+  fill();
+  if (!converged)
+  {
+    std::ostringstream msg;
+    msg << "Ricci flow did not converge in " << newton << " Newton steps and " << outer
+        << " boundary updates (curvature error " << error << ", tolerance " << tol
+        << "): raise the iteration limits";
+    return Status(StatusCode::NotConverged, msg.str());
+  }
+
+  if (!progress(0.92, "Layout"))
+  {
+    return Status(StatusCode::Aborted, "aborted by the user");
+  }
+  Eigen::MatrixXd X;
+  status = solver.Layout(cholesky, X);
+  if (!status.Ok())
+  {
+    return status;
+  }
+  // Exterior loop -> unit circle at the origin.
+  {
+    Eigen::Vector2d center;
+    double radius;
+    const std::vector<int>& loop = boundaryLoops[static_cast<size_t>(exterior)];
+    Eigen::MatrixXd P(static_cast<Eigen::Index>(loop.size()), 2);
+    for (size_t t = 0; t < loop.size(); ++t)
+    {
+      P.row(static_cast<Eigen::Index>(t)) = X.row(loop[t]);
+    }
+    FitCircle(P, center, radius);
+    X.rowwise() -= center.transpose();
+    X /= radius;
+    result->ConformalFactor = solver.U.array() - std::log(radius);
+  }
+  // Mobius normalisation: area-weighted centroid at the origin.
+  CenterByDiskAutomorphism(X, VertexAreas(mesh.V, mesh.F));
+  // Rotation: the first vertex of the exterior loop on the positive x axis.
+  {
+    const int v = boundaryLoops[static_cast<size_t>(exterior)].front();
+    const Complex r = std::conj(Complex(X(v, 0), X(v, 1)) / std::abs(Complex(X(v, 0), X(v, 1))));
+    for (Eigen::Index i = 0; i < X.rows(); ++i)
+    {
+      const Complex z = Complex(X(i, 0), X(i, 1)) * r;
+      X(i, 0) = z.real();
+      X(i, 1) = z.imag();
+    }
+  }
+  // Roundness is measured before the exterior vertices are put exactly on the
+  // unit circle (they are off by at most the roundness).
+  double roundness = 0.0;
+  for (int l = 0; l < loopsCount; ++l)
+  {
+    roundness = std::max(roundness, LoopRoundness(X, boundaryLoops[static_cast<size_t>(l)]));
+  }
+  for (int v : boundaryLoops[static_cast<size_t>(exterior)])
+  {
+    X.row(v) /= X.row(v).norm();
+  }
+  result->UV = X;
+  for (int l = 0; l < loopsCount; ++l)
+  {
+    const std::vector<int>& loop = boundaryLoops[static_cast<size_t>(l)];
+    if (l == exterior)
+    {
+      continue;
+    }
+    Eigen::MatrixXd P(static_cast<Eigen::Index>(loop.size()), 2);
+    for (size_t t = 0; t < loop.size(); ++t)
+    {
+      P.row(static_cast<Eigen::Index>(t)) = X.row(loop[t]);
+    }
+    Eigen::Vector2d center;
+    double radius;
+    FitCircle(P, center, radius);
+    result->HoleCenters.push_back(center);
+    result->HoleRadii.push_back(radius);
+  }
+  result->Roundness = roundness;
+  const Eigen::VectorXd signedAreas = SignedFaceAreas2D(X, mesh.F);
+  result->InvertedFaces = static_cast<int>((signedAreas.array() <= 0.0).count());
+  result->Seconds = seconds();
+  progress(1.0, "Done");
+  return Status::Success();
+}
+
+} // namespace omtparam

@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stage 1 of the method (paper §2.1, §3.1; DESIGN.md "Stage 1"): a discrete
+// surface Ricci flow maps a genus-0 mesh with one or more boundary loops
+// conformally onto a circle domain (the unit disk with round holes).
+//
+// Algorithm
+//  - Metric. CirclePacking (the paper's scheme, eq. 6): vertex circles of
+//    radius gamma_i = e^{u_i} meeting at fixed inversive distances eta_ij,
+//    l_ij^2 = gamma_i^2 + gamma_j^2 + 2 gamma_i gamma_j eta_ij; the initial radii
+//    are the smallest circumradius of the incident faces and eta comes from
+//    the input lengths (§3.1 step 1). VertexScaling: discrete conformal
+//    equivalence l_ij = e^{(u_i + u_j)/2} l0_ij (Springborn, Schröder, Pinkall
+//    2008) on an intrinsic Delaunay triangulation whose flips update l0 by
+//    Ptolemy's relation (Gillespie, Springborn, Crane 2021).
+//  - Curvature. Angle deficit 2 pi - sum(theta) inside, turning angle
+//    pi - sum(theta) on the boundary (eq. 5). Targets: 0 inside; on each loop
+//    the turning angles of a polygon with the current boundary edge lengths
+//    inscribed in a circle: at a boundary vertex half the sum of the central
+//    angles 2 asin(l / 2R) of its two boundary edges, R chosen per loop so
+//    that the central angles total 2 pi. They total +2 pi on the exterior loop
+//    and -2 pi on each inner loop (Gauss-Bonnet holds), and their fixed point
+//    is a loop that is exactly a polygon inscribed in a circle (the paper's
+//    length-proportional rule, step 4, is round only up to discretisation).
+//  - Newton (eq. 7, 8): Hessian dK/du assembled per triangle by the chain
+//    rule through the edge lengths (for the circle packing this is the
+//    power-dual-edge weight |e*| / |e| of eq. 7, for vertex scaling the
+//    cotangent Laplacian), the additive gauge fixed by pinning vertex 0, sparse
+//    LDL^T (SparseCholeskySolver) with the symbolic analysis reused while the
+//    triangulation does not change, and the numeric factorization reused while
+//    it still cuts the residual a hundredfold per step. Backtracking line
+//    search on the residual ||K - Kbar||^2, so every accepted step decreases it.
+//    Where the circle packing energy is not convex (obtuse or nested vertex
+//    circles make the exact Hessian indefinite) the per-triangle Hessians are
+//    projected onto the positive semi-definite cone and the line search asks
+//    the energy (integrated by Simpson's rule along the step) to decrease.
+//  - Flips. VertexScaling keeps the triangulation Delaunay at every trial
+//    point (Ptolemy flips are exact changes of coordinates there).
+//    CirclePacking flips an edge to power-Delaunay (new inversive distance
+//    from the current length and radii, so the metric is unchanged) when a
+//    step would break a triangle inequality.
+//  - Outer iterations (§3.1 steps 4-5): once Newton has converged for the
+//    current targets, the rule above gives new ones; this fixed-point
+//    iteration is accelerated by Anderson mixing (the plain iteration is slow
+//    and oscillates in the mode that moves a hole), until each loop, developed
+//    from its edge lengths and turning angles, is round to the tolerance.
+//  - Layout. Every intrinsic face gets its rotation by a breadth-first walk
+//    over the faces, then all positions come from one global least-squares
+//    solve of the edge vectors (no error build-up along the walk).
+//  - Normalisation. The exterior loop's fitted circle becomes the unit circle
+//    centred at the origin; then the disk automorphism z -> (z - a)/(1 - conj(a) z)
+//    that puts the centroid of the vertex images, weighted by the vertices'
+//    3-D areas (VertexAreas), at the origin; then the rotation that puts the
+//    first vertex of the exterior loop on the positive x axis; finally the
+//    exterior vertices are put exactly on the unit circle (a move no larger
+//    than the roundness).
+//
+// Known limits: a boundary vertex with a single triangle (an "ear") on an
+// inner loop cannot keep that triangle positive with its three vertices on
+// the hole's circle (one inverted face per such ear); a long tube closed at
+// one end shrinks exponentially towards its tip, below double precision when
+// the conformal factor spans more than about 35 (collapsed faces).
+#ifndef OMTParam_Core_RicciFlow_h
+#define OMTParam_Core_RicciFlow_h
+
+#include "OMTStatus.h"
+#include "TriangleMesh.h"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <vector>
+
+namespace omtparam
+{
+
+enum class ConformalScheme
+{
+  /// The paper's circle packing metric with fixed inversive distances (eq. 6).
+  CirclePacking,
+  /// Vertex scaling with intrinsic Delaunay flips (SSP 2008, GSC 2021).
+  VertexScaling
+};
+
+/// Short stable name of a scheme: "CirclePacking" or "VertexScaling".
+const char* ConformalSchemeName(ConformalScheme scheme);
+
+struct RicciFlowOptions
+{
+  /// Vertex scaling is the default: it converged on every real mesh we have;
+  /// the paper's circle packing fails on meshes with badly shaped triangles
+  /// (its energy is not convex for obtuse or nested vertex circles).
+  ConformalScheme Scheme = ConformalScheme::VertexScaling;
+  /// Newton stops when max_i |Kbar_i - K_i| is below this (radians).
+  double CurvatureTolerance = 1e-9;
+  /// Outer iterations stop when every loop is round to this:
+  /// max |distance to the fitted centre - radius| / radius.
+  double RoundnessTolerance = 1e-6;
+  /// Newton steps in total (over all outer iterations).
+  int MaximumNewtonIterations = 200;
+  /// Updates of the boundary targets.
+  int MaximumOuterIterations = 100;
+  /// Index into the boundary loops of the loop that becomes the unit circle;
+  /// -1 picks the longest loop in 3-D.
+  int ExteriorLoop = -1;
+  /// Called with the estimated fraction done in [0, 1] and the phase name;
+  /// returning false aborts the solver (StatusCode::Aborted).
+  std::function<bool(double fraction, const char* phase)> Progress;
+};
+
+struct RicciFlowResult
+{
+  /// #V by 2 positions in the closed unit disk; the exterior loop lies on the unit circle.
+  Eigen::MatrixXd UV;
+  /// #V discrete conformal factors u_i of the final metric, scaled so that the
+  /// exterior circle has radius 1 before the Möbius normalisation
+  /// (CirclePacking: log of the vertex circle radius; VertexScaling:
+  /// log of the length scale relative to the input).
+  Eigen::VectorXd ConformalFactor;
+  /// Index of the exterior loop in the input loops.
+  int ExteriorLoop = -1;
+  /// Circles fitted to the inner loops, in input order with the exterior loop skipped.
+  std::vector<Eigen::Vector2d> HoleCenters;
+  std::vector<double> HoleRadii;
+  /// Original faces with non-positive signed area in UV (should be 0).
+  int InvertedFaces = 0;
+  /// Newton steps (linear solves) and numeric factorizations of the Hessian
+  /// (a factorization is reused while it still reduces the residual fast).
+  int NewtonIterations = 0;
+  int Factorizations = 0;
+  int OuterIterations = 0;
+  int EdgeFlips = 0;
+  /// Final max_i |Kbar_i - K_i|.
+  double CurvatureError = 0.0;
+  /// Largest roundness of a loop in UV (see RicciFlowOptions::RoundnessTolerance).
+  double Roundness = 0.0;
+  double Seconds = 0.0;
+};
+
+/// Conformal map of a poly-annulus onto a circle domain.
+///   mesh  #V by 3 positions and #F by 3 counter-clockwise faces; validated
+///         (ValidatePolyAnnulus): connected, manifold, oriented, genus 0, every vertex referenced
+///   boundaryLoops  the boundary loops with the surface on their left, e.g.
+///         MeshTopology::BoundaryLoops(); at least one
+///   options  scheme, tolerances, exterior loop, progress callback
+///   result  filled on success (its statistics also on NotConverged)
+///   returns Ok, InvalidParameter (options or loops do not fit the mesh),
+///   NotConverged, NumericalFailure or Aborted
+Status ComputeCircleDomainMap(const TriangleMesh& mesh,
+  const std::vector<std::vector<int>>& boundaryLoops, const RicciFlowOptions& options,
+  RicciFlowResult* result);
+
+/// Least-squares circle through points (algebraic fit refined geometrically).
+///   P  #P by 2 points, #P >= 3
+///   center, radius  output
+void FitCircle(const Eigen::MatrixXd& P, Eigen::Vector2d& center, double& radius);
+
+/// Roundness of a loop of planar points: max |distance to the fitted centre - radius| / radius.
+///   UV  #V by 2 positions, loop  vertex indices
+double LoopRoundness(const Eigen::MatrixXd& UV, const std::vector<int>& loop);
+
+} // namespace omtparam
+
+#endif

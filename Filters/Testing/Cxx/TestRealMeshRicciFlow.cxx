@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stage 1 through the VTK filter on every real poly-annulus in
+// ../shared/data/meshes: converges, every loop round, the exterior loop on the
+// unit circle, every texture coordinate in the closed unit disk, no inverted face.
+#include "MeshFileIO.h"
+
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkRicciFlowCircleDomain.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <string>
+
+namespace
+{
+const std::string SharedMeshes = OMTPARAM_SHARED_MESHES_DIR;
+
+double FieldValue(vtkPolyData* output, const char* name)
+{
+  auto* array = vtkDataArray::SafeDownCast(output->GetFieldData()->GetAbstractArray(name));
+  return array ? array->GetTuple1(0) : std::nan("");
+}
+
+/// Known defects of stage 1 that are not fixed yet, with the reason; these
+/// meshes are reported as skipped, never as passing.
+const std::map<std::string, std::string>& KnownDefects()
+{
+  static const std::map<std::string, std::string> defects = {
+    { "colon_caecum_gca00060.vtp",
+      "1 inverted face: an 'ear' triangle with all three vertices on an inner loop cannot stay "
+      "positive when the loop becomes a circle" },
+    { "colon_rectosigmoid_gca00060.vtp",
+      "a tube closed at one end: the conformal factor spans ~46 (scale 1e-20), below double "
+      "precision, so ~22k faces collapse" },
+  };
+  return defects;
+}
+
+class RealMeshRicciFlow : public ::testing::TestWithParam<std::string>
+{
+};
+
+TEST_P(RealMeshRicciFlow, ConvergesRoundAndNotInverted)
+{
+  const std::string name = GetParam();
+  std::ifstream probe(SharedMeshes + "/" + name);
+  if (!probe)
+  {
+    std::cout << "shared meshes folder absent: " << SharedMeshes << "\n";
+    const char* ci = std::getenv("CI");
+    EXPECT_FALSE(ci && std::string(ci) == "true") << "CI must have the shared meshes";
+    GTEST_SKIP();
+  }
+  std::string error;
+  auto surface = omtparam_io::ReadSurface(SharedMeshes + "/" + name, &error);
+  ASSERT_TRUE(surface) << error;
+
+  vtkNew<vtkRicciFlowCircleDomain> filter;
+  filter->GlobalWarningDisplayOff();
+  filter->SetInputData(surface);
+  filter->Update();
+  ASSERT_EQ(filter->GetStatus(), vtkParameterizationFilter::StatusOk) << filter->GetStatusMessage();
+  vtkPolyData* output = filter->GetOutput();
+  EXPECT_LE(FieldValue(output, "RicciFlowCurvatureError"), filter->GetCurvatureTolerance());
+  EXPECT_LE(FieldValue(output, "RicciFlowRoundness"), filter->GetRoundnessTolerance());
+
+  vtkDataArray* tcoords = output->GetPointData()->GetTCoords();
+  auto* labels = vtkIntArray::SafeDownCast(output->GetPointData()->GetArray("BoundaryLoop"));
+  ASSERT_TRUE(tcoords && labels);
+  int outside = 0, offCircle = 0;
+  for (vtkIdType i = 0; i < tcoords->GetNumberOfTuples(); ++i)
+  {
+    const double r = std::hypot(tcoords->GetComponent(i, 0), tcoords->GetComponent(i, 1));
+    outside += r > 1.0 + 1e-12 ? 1 : 0;
+    offCircle += (labels->GetValue(i) == 0 && std::abs(r - 1.0) > 1e-9) ? 1 : 0;
+  }
+  EXPECT_EQ(outside, 0) << "texture coordinates outside the closed unit disk";
+  EXPECT_EQ(offCircle, 0) << "exterior-loop points off the unit circle";
+
+  const double inverted = FieldValue(output, "RicciFlowInvertedFaces");
+  const auto known = KnownDefects().find(name);
+  if (known != KnownDefects().end() && inverted > 0)
+  {
+    GTEST_SKIP() << "known defect, not fixed yet: " << known->second << " (" << inverted
+                 << " inverted faces)";
+  }
+  EXPECT_EQ(inverted, 0.0);
+  std::cout << name << ": " << FieldValue(output, "RicciFlowIterations") << " Newton steps, "
+            << FieldValue(output, "RicciFlowSeconds") << " s\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedMeshes, RealMeshRicciFlow,
+  ::testing::Values("amoeba_annulus.vtp", "aphrodite_disk.vtp", "brain_fsaverage5_left_disk.vtp",
+    "colon_caecum_gca00060.vtp", "colon_descending_gca00060.vtp", "colon_rectosigmoid_gca00060.vtp",
+    "colon_splenic_gca00020.vtp", "face_alex_3holes.vtp", "face_disk.vtp", "hand_disk.vtp",
+    "lion_face_5holes.vtp"),
+  [](const ::testing::TestParamInfo<std::string>& info)
+  { return info.param.substr(0, info.param.find('.')); });
+} // namespace

@@ -1,0 +1,367 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stage 1 (Ricci flow onto a circle domain) against answers known in closed
+// form: a cylinder maps to the annulus of inner radius e^(-H/R), a planar
+// circle domain maps to itself up to a Mobius transformation, and the map is
+// invariant under rigid motions and scaling of the input. Every successful
+// run is also checked for the solver contract: curvature error within the
+// tolerance, every loop round, no inverted face, UV in the closed unit disk.
+#include "IntrinsicTriangulation.h"
+#include "MeshTopology.h"
+#include "RicciFlow.h"
+#include "SparseSolver.h"
+#include "SyntheticMeshes.h"
+#include "TriangleMesh.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <complex>
+#include <string>
+#include <vector>
+
+using namespace omtparam;
+using namespace omtparam::synthetic;
+
+namespace
+{
+using Complex = std::complex<double>;
+
+const ConformalScheme Schemes[] = { ConformalScheme::CirclePacking,
+  ConformalScheme::VertexScaling };
+
+// Runs the solver and checks the contract every result must meet.
+RicciFlowResult MapAndCheck(const TriangleMesh& mesh, ConformalScheme scheme,
+  const RicciFlowOptions& base = RicciFlowOptions())
+{
+  MeshTopology topology(mesh.NumberOfVertices(), mesh.F);
+  RicciFlowOptions options = base;
+  options.Scheme = scheme;
+  RicciFlowResult result;
+  const Status status = ComputeCircleDomainMap(mesh, topology.BoundaryLoops(), options, &result);
+  EXPECT_TRUE(status.Ok()) << ConformalSchemeName(scheme) << ": " << status.Message;
+  if (!status.Ok())
+  {
+    return result;
+  }
+  EXPECT_EQ(result.UV.rows(), mesh.NumberOfVertices());
+  EXPECT_EQ(result.UV.cols(), 2);
+  EXPECT_LE(result.CurvatureError, options.CurvatureTolerance);
+  EXPECT_LE(result.Roundness, options.RoundnessTolerance);
+  for (const std::vector<int>& loop : topology.BoundaryLoops())
+  {
+    EXPECT_LE(LoopRoundness(result.UV, loop), options.RoundnessTolerance);
+  }
+  EXPECT_EQ(result.InvertedFaces, 0);
+  const Eigen::VectorXd areas = SignedFaceAreas2D(result.UV, mesh.F);
+  EXPECT_EQ((areas.array() <= 0.0).count(), 0) << "inverted faces";
+  EXPECT_LE(result.UV.rowwise().norm().maxCoeff(), 1.0 + 1e-12);
+  // The exterior loop is the unit circle.
+  for (int v : topology.BoundaryLoops()[static_cast<size_t>(result.ExteriorLoop)])
+  {
+    EXPECT_NEAR(result.UV.row(v).norm(), 1.0, 1e-12);
+  }
+  EXPECT_EQ(result.HoleRadii.size(), topology.BoundaryLoops().size() - 1);
+  EXPECT_EQ(result.HoleCenters.size(), result.HoleRadii.size());
+  return result;
+}
+
+// Least-squares Mobius map w = (a z + b) / (c z + d) through the pairs (z, w):
+// the smallest right singular vector of [z, 1, -z w, -w].
+double MobiusFitResidual(const Eigen::MatrixXd& Z, const Eigen::MatrixXd& W)
+{
+  const Eigen::Index n = Z.rows();
+  Eigen::MatrixXcd A(n, 4);
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    const Complex z(Z(i, 0), Z(i, 1)), w(W(i, 0), W(i, 1));
+    A(i, 0) = z;
+    A(i, 1) = 1.0;
+    A(i, 2) = -z * w;
+    A(i, 3) = -w;
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXcd> svd(A, Eigen::ComputeThinV);
+  const Eigen::VectorXcd m = svd.matrixV().col(3);
+  double residual = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    const Complex z(Z(i, 0), Z(i, 1)), w(W(i, 0), W(i, 1));
+    residual = std::max(residual, std::abs((m(0) * z + m(1)) / (m(2) * z + m(3)) - w));
+  }
+  return residual;
+}
+
+// The planar Delaunay triangulation of a planar mesh with the same vertices
+// and boundary (Lawson flips on the opposite-angle criterion).
+TriangleMesh PlanarDelaunay(const TriangleMesh& mesh)
+{
+  IntrinsicTriangulation T(mesh.NumberOfVertices(), mesh.F);
+  auto angle = [&mesh](int apex, int a, int b)
+  {
+    const Eigen::Vector2d u = (mesh.V.row(a) - mesh.V.row(apex)).head(2).transpose();
+    const Eigen::Vector2d w = (mesh.V.row(b) - mesh.V.row(apex)).head(2).transpose();
+    return std::atan2(u.x() * w.y() - u.y() * w.x(), u.dot(w));
+  };
+  for (bool flipped = true; flipped;)
+  {
+    flipped = false;
+    for (int e = 0; e < T.NumberOfEdges(); ++e)
+    {
+      const int h = T.EdgeHalfedgeOf(e), t = T.Twin(h);
+      if (t < 0)
+      {
+        continue;
+      }
+      const int i = T.TailVertex(h), j = T.TipVertex(h);
+      const int k = T.TailVertex(IntrinsicTriangulation::Prev(h));
+      const int l = T.TailVertex(IntrinsicTriangulation::Prev(t));
+      if (std::fabs(angle(k, i, j)) + std::fabs(angle(l, j, i)) > 3.14159265358979 + 1e-12)
+      {
+        flipped = T.Flip(e) || flipped;
+      }
+    }
+  }
+  TriangleMesh out = mesh;
+  out.F = T.Faces();
+  return out;
+}
+
+TriangleMesh TransformedCopy(const TriangleMesh& mesh, double scale)
+{
+  TriangleMesh out = mesh;
+  const Eigen::Matrix3d R =
+    (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, -0.5).normalized())).toRotationMatrix();
+  const Eigen::RowVector3d t(12.0, -3.5, 40.0);
+  for (Eigen::Index i = 0; i < out.V.rows(); ++i)
+  {
+    out.V.row(i) = scale * (R * mesh.V.row(i).transpose()).transpose() + t;
+  }
+  return out;
+}
+
+} // namespace
+
+// An open cylinder of radius R and height H is conformally the annulus
+// e^(-H/R) <= |z| <= 1 (with its hole centred by symmetry).
+TEST(RicciFlow, CylinderMapsToAnnulusOfKnownModulus)
+{
+  const double R = 2.0, H = 3.0;
+  const double expected = std::exp(-H / R);
+  for (ConformalScheme scheme : Schemes)
+  {
+    double previousError = 1.0;
+    // About 4.8k faces, then about 19k faces (roughly equilateral triangles).
+    for (int around : { 100, 200 })
+    {
+      const int along = static_cast<int>(std::lround(around * H / (2.0 * 3.14159265358979 * R)));
+      const TriangleMesh mesh = MakeCylinder(R, H, around, along);
+      const RicciFlowResult result = MapAndCheck(mesh, scheme);
+      ASSERT_EQ(result.HoleRadii.size(), 1u);
+      const double error = std::fabs(result.HoleRadii[0] / expected - 1.0);
+      SCOPED_TRACE(std::string(ConformalSchemeName(scheme)) + " faces " +
+        std::to_string(mesh.NumberOfFaces()));
+      EXPECT_LT(result.HoleCenters[0].norm(), 1e-6);
+      EXPECT_LT(error, previousError);
+      if (mesh.NumberOfFaces() > 15000)
+      {
+        EXPECT_LT(error, 0.005);
+      }
+      previousError = error;
+    }
+  }
+}
+
+// A planar circle domain is its own circle domain: the map is a Mobius
+// transformation of the unit disk.
+TEST(RicciFlow, PlanarCircleDomainMapsToItselfUpToMobius)
+{
+  const std::vector<Circle> holes = { { 0.45, 0.05, 0.18 }, { -0.35, 0.35, 0.15 },
+    { -0.15, -0.45, 0.12 } };
+  const TriangleMesh input = MakeCircleDomain(holes, 0.05);
+  // The circle packing metric reproduces the input lengths on any
+  // triangulation; vertex scaling with Delaunay flips is exact on a Delaunay
+  // input (the constrained mesher leaves a few non-Delaunay edges, whose
+  // Ptolemy flips change the discrete conformal class).
+  const TriangleMesh delaunay = PlanarDelaunay(input);
+  for (const TriangleMesh* mesh : { &input, &delaunay })
+  {
+    for (ConformalScheme scheme : Schemes)
+    {
+      if (mesh == &input && scheme == ConformalScheme::VertexScaling)
+      {
+        continue;
+      }
+      SCOPED_TRACE(std::string(ConformalSchemeName(scheme)) +
+        (mesh == &input ? " constrained Delaunay input" : " Delaunay input"));
+      const RicciFlowResult result = MapAndCheck(*mesh, scheme);
+      EXPECT_LT(MobiusFitResidual(mesh->V.leftCols(2), result.UV), 1e-6);
+      ASSERT_EQ(result.HoleRadii.size(), 3u);
+    }
+  }
+}
+
+TEST(RicciFlow, PlanarDiskMapsToItselfUpToMobius)
+{
+  const TriangleMesh mesh = PlanarDelaunay(MakeCircleDomain({}, 0.05));
+  for (ConformalScheme scheme : Schemes)
+  {
+    SCOPED_TRACE(ConformalSchemeName(scheme));
+    const RicciFlowResult result = MapAndCheck(mesh, scheme);
+    EXPECT_LT(MobiusFitResidual(mesh.V.leftCols(2), result.UV), 1e-6);
+  }
+}
+
+// The map depends on the intrinsic geometry only.
+TEST(RicciFlow, InvariantUnderRigidMotionAndScaling)
+{
+  ColonTubeParameters parameters;
+  parameters.Around = 32;
+  parameters.Along = 60;
+  const TriangleMesh mesh = MakeColonTube(parameters);
+  const TriangleMesh moved = TransformedCopy(mesh, 0.01);
+  // Both ends of the tube have about the same length: name the exterior one
+  // (the choice of the longest is tested elsewhere).
+  RicciFlowOptions options;
+  options.ExteriorLoop = 0;
+  for (ConformalScheme scheme : Schemes)
+  {
+    SCOPED_TRACE(ConformalSchemeName(scheme));
+    const RicciFlowResult a = MapAndCheck(mesh, scheme, options);
+    const RicciFlowResult b = MapAndCheck(moved, scheme, options);
+    ASSERT_EQ(a.UV.rows(), b.UV.rows());
+    EXPECT_EQ(a.ExteriorLoop, b.ExteriorLoop);
+    EXPECT_LT((a.UV - b.UV).cwiseAbs().maxCoeff(), 1e-6);
+    ASSERT_EQ(a.HoleRadii.size(), 1u);
+    EXPECT_NEAR(a.HoleRadii[0], b.HoleRadii[0], 1e-7);
+  }
+}
+
+// A colon-like tube with haustral folds: both ends round, nothing inverted.
+TEST(RicciFlow, ColonTubeBothSchemes)
+{
+  ColonTubeParameters parameters;
+  parameters.Around = 48;
+  parameters.Along = 90;
+  const TriangleMesh mesh = MakeColonTube(parameters);
+  for (ConformalScheme scheme : Schemes)
+  {
+    SCOPED_TRACE(ConformalSchemeName(scheme));
+    const RicciFlowResult result = MapAndCheck(mesh, scheme);
+    ASSERT_EQ(result.HoleRadii.size(), 1u);
+    EXPECT_GT(result.HoleRadii[0], 0.0);
+    EXPECT_LT(result.HoleRadii[0], 1.0);
+  }
+}
+
+TEST(RicciFlow, ExteriorLoopOptionSelectsTheUnitCircle)
+{
+  const TriangleMesh mesh = MakeAnnulus(0.4, 1.0, 12, 96);
+  MeshTopology topology(mesh.NumberOfVertices(), mesh.F);
+  ASSERT_EQ(topology.BoundaryLoops().size(), 2u);
+  const int longest = LongestBoundaryLoop(mesh.V, topology.BoundaryLoops());
+  RicciFlowOptions options;
+  options.Scheme = ConformalScheme::VertexScaling;
+  options.ExteriorLoop = 1 - longest;
+  RicciFlowResult result;
+  ASSERT_TRUE(ComputeCircleDomainMap(mesh, topology.BoundaryLoops(), options, &result).Ok());
+  EXPECT_EQ(result.ExteriorLoop, 1 - longest);
+  // The short loop is now the unit circle, the long one the hole: same modulus.
+  ASSERT_EQ(result.HoleRadii.size(), 1u);
+  EXPECT_NEAR(result.HoleRadii[0], 0.4, 2e-3);
+  EXPECT_EQ(result.InvertedFaces, 0);
+}
+
+TEST(RicciFlow, RejectsBadArgumentsAndHonoursAbort)
+{
+  const TriangleMesh mesh = MakeDisk(6);
+  MeshTopology topology(mesh.NumberOfVertices(), mesh.F);
+  RicciFlowResult result;
+  RicciFlowOptions options;
+  options.ExteriorLoop = 3;
+  EXPECT_EQ(ComputeCircleDomainMap(mesh, topology.BoundaryLoops(), options, &result).Code,
+    StatusCode::InvalidParameter);
+  options.ExteriorLoop = -1;
+  EXPECT_EQ(ComputeCircleDomainMap(mesh, {}, options, &result).Code, StatusCode::NoBoundary);
+  std::vector<std::vector<int>> reversed = topology.BoundaryLoops();
+  std::reverse(reversed[0].begin(), reversed[0].end());
+  EXPECT_EQ(
+    ComputeCircleDomainMap(mesh, reversed, options, &result).Code, StatusCode::InvalidParameter);
+  EXPECT_EQ(ComputeCircleDomainMap(mesh, topology.BoundaryLoops(), options, nullptr).Code,
+    StatusCode::InvalidParameter);
+  int calls = 0;
+  options.Progress = [&calls](double fraction, const char*)
+  {
+    EXPECT_GE(fraction, 0.0);
+    EXPECT_LE(fraction, 1.0);
+    return ++calls < 2;
+  };
+  EXPECT_EQ(ComputeCircleDomainMap(mesh, topology.BoundaryLoops(), options, &result).Code,
+    StatusCode::Aborted);
+  EXPECT_EQ(calls, 2);
+}
+
+TEST(RicciFlow, FitCircleRecoversCircle)
+{
+  Eigen::MatrixXd P(7, 2);
+  for (int i = 0; i < 7; ++i)
+  {
+    const double t = 0.3 + 0.8 * i;
+    P(i, 0) = 2.0 + 0.5 * std::cos(t);
+    P(i, 1) = -1.0 + 0.5 * std::sin(t);
+  }
+  Eigen::Vector2d center;
+  double radius;
+  FitCircle(P, center, radius);
+  EXPECT_NEAR(center.x(), 2.0, 1e-12);
+  EXPECT_NEAR(center.y(), -1.0, 1e-12);
+  EXPECT_NEAR(radius, 0.5, 1e-12);
+}
+
+// The solver analyses a pattern once and reuses it; a gauge pin makes a
+// Laplacian solvable.
+TEST(SparseCholeskySolver, ReusesAnalysisAndFixesGauge)
+{
+  const int n = 50;
+  auto laplacian = [n](double w, bool extra)
+  {
+    std::vector<Eigen::Triplet<double>> t;
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      t.emplace_back(i + 1, i, -w);
+      t.emplace_back(i, i, w);
+      t.emplace_back(i + 1, i + 1, w);
+    }
+    if (extra)
+    {
+      t.emplace_back(n - 1, 1, -w);
+      t.emplace_back(1, 1, w);
+      t.emplace_back(n - 1, n - 1, w);
+    }
+    Eigen::SparseMatrix<double> A(n, n);
+    A.setFromTriplets(t.begin(), t.end());
+    return A;
+  };
+  SparseCholeskySolver solver;
+  solver.SetPinned({ 0 });
+  Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, 0.0, 1.0);
+  x = x.array().square();
+  for (double w : { 1.0, 2.5 })
+  {
+    const Eigen::SparseMatrix<double> A = laplacian(w, false);
+    ASSERT_TRUE(solver.Factorize(A).Ok());
+    Eigen::SparseMatrix<double> full = A;
+    full = Eigen::SparseMatrix<double>(A.selfadjointView<Eigen::Lower>());
+    const Eigen::VectorXd b = full * x;
+    const Eigen::VectorXd y = solver.Solve(b).col(0);
+    EXPECT_LT((y - x).cwiseAbs().maxCoeff(), 1e-10);
+  }
+  EXPECT_EQ(solver.NumberOfAnalyses(), 1);
+  EXPECT_EQ(solver.NumberOfFactorizations(), 2);
+  ASSERT_TRUE(solver.Factorize(laplacian(1.0, true)).Ok());
+  EXPECT_EQ(solver.NumberOfAnalyses(), 2);
+  // Without a pin the Laplacian is singular.
+  SparseCholeskySolver unpinned;
+  EXPECT_FALSE(unpinned.Factorize(laplacian(1.0, false)).Ok());
+}
