@@ -251,9 +251,10 @@ TEST(MeshValidation, WarningsDoNotFail)
   EXPECT_EQ(report.Warnings.size(), 1u);
 }
 
-TEST(MeshValidation, LargeGridIsFast)
+TEST(MeshValidation, LargeGridIsAccepted)
 {
-  // ~1.6M faces: validation must stay a small fraction of a solver run.
+  // ~1.6M faces, the size of the largest scans (the time is printed, not asserted:
+  // speed belongs to the benchmarks).
   const TriangleMesh grid = MakeSquareGrid(895, 895);
   ValidationReport report;
   const auto start = std::chrono::steady_clock::now();
@@ -265,5 +266,4 @@ TEST(MeshValidation, LargeGridIsFast)
   EXPECT_EQ(report.NumberOfFaces, 1602050);
   EXPECT_EQ(report.NumberOfBoundaryLoops, 1);
   EXPECT_EQ(report.EulerCharacteristic, 1);
-  EXPECT_LT(seconds, 15.0); // ~2 s here in Release; generous for Debug builds
 }
