@@ -16,15 +16,34 @@
 // the disk from 0.105 to 0.009 (39k faces), at the price of one more OMT solve
 // (cheap: it starts from Voronoi and takes a few Newton steps).
 //
-// Inverted faces. Measured on real face scans (with a conformal map from
-// vertex scaling), the plain centroid rule inverts tens of faces, none of them
-// on the boundary: they sit where the conformal map compresses the surface
-// most, where a cell is many site spacings wide and its centroid no longer
-// respects the orientation of the (tiny) conformal triangles. The safeguard
-// RepairFoldOvers puts the vertices of inverted faces back to the plain
-// placement and then, if needed, at the mean of their neighbours (a few
-// passes); the count is reported as RepairedVertices.
+// Per-face areas and inverted faces. Measured on the real meshes (face scans,
+// cortex, colon; conformal map by vertex scaling), the bias-corrected centroid
+// rule still leaves a per-face area-ratio std of 0.07-0.25 (max 3-8) and tens
+// to hundreds of inverted faces. Two causes, both at the scale of single
+// faces, which a placement of vertices at cell centroids cannot resolve: (1)
+// faces much smaller in 3-D than their neighbours (3 % of the mean area next
+// to average ones): their corners sit at centroids of cells sized by the
+// neighbouring big faces, so they come out 4-6 times too large; (2) regions
+// the conformal map compresses 10^4-fold (nose tips, fingers): a cell there
+// spans many site spacings and its centroid ignores the orientation of the
+// tiny conformal triangles, which inverts them. Iterating the OMT (the map as
+// the new sites, bias correction kept) made both worse (std 0.068 -> 0.21,
+// inverted 3 -> 92 on face_alex_3holes: the centroid -> barycentric-area
+// response overshoots at the mesh frequency), so it was dropped. Instead the
+// OMT placement is refined per face (RefineFaceAreas): a few
+// Levenberg-Marquardt steps on the relative face-area residuals with every
+// step rejected that would add a non-positive face. The OMT map fixes the
+// global, low-frequency part of the transport; the refinement only corrects
+// face areas locally, starting from it. Because the targets are positive and
+// no step may create a non-positive face, inverted faces are removed, not
+// patched: measured 0 inverted faces and std 0.005-0.03 on every real mesh
+// on which the OMT converges (Documentation/AlgorithmNotes-OMT.md).
 #include "AreaPreservingMap.h"
+
+#include "Distortion.h"
+#include "SparseSolver.h"
+
+#include <Eigen/SparseCore>
 
 #include <Eigen/LU>
 
@@ -34,6 +53,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace omtparam
 {
@@ -147,52 +167,127 @@ std::vector<std::vector<int>> VertexRings(int nv, const Eigen::MatrixXi& F)
   return rings;
 }
 
-/// Fold-over safeguard: vertices of inverted faces fall back to the plain
-/// placement; interior vertices still on inverted faces are then moved to the
-/// mean of their neighbours, a few passes at most.
-///   returns the number of vertices moved
-int RepairFoldOvers(const Eigen::MatrixXi& F, const Eigen::MatrixXd& plain,
-  const std::vector<bool>& onBoundary, const std::vector<std::vector<int>>& rings,
-  Eigen::MatrixXd& UV)
+/// Face-area refinement (see the .cxx header comment): Levenberg-Marquardt on
+/// the relative face-area residuals r_f = (A_f(x) - T_f) / T_f, starting from
+/// the OMT placement. Exterior-loop vertices slide along the unit circle (a
+/// stiff penalty on the radial component, then an exact projection); all other
+/// vertices, inner-loop ones included, move freely. A step is accepted only if
+/// it lowers sum r_f^2 and leaves no more non-positive faces than before, so an
+/// embedding stays an embedding and inverted faces can only be removed.
+///   F  #F by 3, targets  #F positive target areas
+///   exteriorLoop  vertices on the unit circle
+///   maximumSteps  accepted steps at most
+///   UV  #V by 2, refined in place
+///   returns the number of accepted steps
+int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
+  const std::vector<int>& exteriorLoop, int maximumSteps, Eigen::MatrixXd& UV)
 {
-  std::vector<char> moved(static_cast<std::size_t>(UV.rows()), 0);
-  for (int pass = 0; pass < 20; ++pass)
+  const int nv = static_cast<int>(UV.rows());
+  const Eigen::Index m = F.rows();
+  auto energy = [&](const Eigen::MatrixXd& X, int* nonPositive)
   {
+    const Eigen::VectorXd areas = SignedFaceAreas2D(X, F);
+    *nonPositive = static_cast<int>((areas.array() <= 0.0).count());
+    return ((areas - targets).array() / targets.array()).square().sum();
+  };
+  SparseCholeskySolver solver;
+  int nonPositive = 0;
+  double current = energy(UV, &nonPositive);
+  double lambda = 1e-3;
+  int accepted = 0;
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (int step = 0; step < maximumSteps && current > 0.0; ++step)
+  {
+    // Gauss-Newton system J^T J dx = -J^T r, lower triangle.
     const Eigen::VectorXd areas = SignedFaceAreas2D(UV, F);
-    std::vector<int> culprits;
-    for (Eigen::Index f = 0; f < F.rows(); ++f)
+    triplets.clear();
+    triplets.reserve(static_cast<std::size_t>(m) * 21 + 4 * static_cast<std::size_t>(nv));
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * nv);
+    Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(2 * nv);
+    for (Eigen::Index f = 0; f < m; ++f)
     {
-      if (areas(f) <= 0.0)
+      const double residual = (areas(f) - targets(f)) / targets(f);
+      double g[6];
+      int index[6];
+      for (int c = 0; c < 3; ++c)
       {
-        for (int c = 0; c < 3; ++c)
+        const int next = F(f, (c + 1) % 3), previous = F(f, (c + 2) % 3);
+        g[2 * c] = 0.5 * (UV(next, 1) - UV(previous, 1)) / targets(f);
+        g[2 * c + 1] = 0.5 * (UV(previous, 0) - UV(next, 0)) / targets(f);
+        index[2 * c] = 2 * F(f, c);
+        index[2 * c + 1] = 2 * F(f, c) + 1;
+      }
+      for (int a = 0; a < 6; ++a)
+      {
+        rhs(index[a]) -= g[a] * residual;
+        diagonal(index[a]) += g[a] * g[a];
+        for (int b = 0; b < 6; ++b)
         {
-          culprits.push_back(F(f, c));
+          if (index[a] > index[b])
+          {
+            triplets.emplace_back(index[a], index[b], g[a] * g[b]);
+          }
         }
       }
     }
-    if (culprits.empty())
+    const double scale = diagonal.maxCoeff();
+    for (int k : exteriorLoop)
+    {
+      const Eigen::Vector2d n = UV.row(k).transpose().normalized();
+      const double stiffness = 1e6 * scale;
+      diagonal(2 * k) += stiffness * n.x() * n.x();
+      diagonal(2 * k + 1) += stiffness * n.y() * n.y();
+      triplets.emplace_back(2 * k + 1, 2 * k, stiffness * n.x() * n.y());
+    }
+    const std::size_t offDiagonal = triplets.size();
+    bool improved = false;
+    for (int attempt = 0; attempt < 12 && !improved; ++attempt)
+    {
+      triplets.resize(offDiagonal);
+      for (int i = 0; i < 2 * nv; ++i)
+      {
+        triplets.emplace_back(i, i, (1.0 + lambda) * diagonal(i) + 1e-12 * scale);
+      }
+      Eigen::SparseMatrix<double> H(2 * nv, 2 * nv);
+      H.setFromTriplets(triplets.begin(), triplets.end());
+      if (!solver.Factorize(H).Ok())
+      {
+        lambda *= 4.0;
+        continue;
+      }
+      const Eigen::VectorXd dx = solver.Solve(rhs).col(0);
+      Eigen::MatrixXd trial = UV;
+      for (int k = 0; k < nv; ++k)
+      {
+        trial(k, 0) += dx(2 * k);
+        trial(k, 1) += dx(2 * k + 1);
+      }
+      for (int k : exteriorLoop)
+      {
+        trial.row(k) /= trial.row(k).norm();
+      }
+      int trialNonPositive = 0;
+      const double trialEnergy = energy(trial, &trialNonPositive);
+      if (trialEnergy < current && trialNonPositive <= nonPositive)
+      {
+        improved = true;
+        UV.swap(trial);
+        current = trialEnergy;
+        nonPositive = trialNonPositive;
+        lambda = std::max(1e-6, lambda / 3.0);
+        ++accepted;
+      }
+      else
+      {
+        lambda *= 4.0;
+      }
+    }
+    if (!improved)
     {
       break;
     }
-    for (int k : culprits)
-    {
-      if (pass == 0)
-      {
-        UV.row(k) = plain.row(k);
-      }
-      else if (!onBoundary[k] && !rings[k].empty())
-      {
-        Eigen::RowVector2d mean = Eigen::RowVector2d::Zero();
-        for (int j : rings[k])
-        {
-          mean += UV.row(j);
-        }
-        UV.row(k) = mean / static_cast<double>(rings[k].size());
-      }
-      moved[k] = 1;
-    }
   }
-  return static_cast<int>(std::count(moved.begin(), moved.end(), 1));
+  return accepted;
 }
 
 /// Signed area enclosed by a closed loop of UV points (positive counter-clockwise).
@@ -211,38 +306,23 @@ double LoopArea(const Eigen::MatrixXd& UV, const std::vector<int>& loop)
 void ComputeAreaRatioStatistics(const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV,
   const Eigen::MatrixXi& F, AreaPreservingResult* result)
 {
-  const Eigen::VectorXd areas3d = FaceAreas(V, F);
-  const Eigen::VectorXd areas2d = SignedFaceAreas2D(UV, F);
-  const double total3d = areas3d.sum();
-  const double total2d = areas2d.sum();
-  const Eigen::Index m = F.rows();
-  result->AreaRatio.resize(m);
-  result->InvertedFaces = 0;
-  int within = 0;
-  for (Eigen::Index f = 0; f < m; ++f)
-  {
-    const double ratio = areas3d(f) > 0.0 ? (areas2d(f) / total2d) / (areas3d(f) / total3d) : 1.0;
-    result->AreaRatio(f) = ratio;
-    result->InvertedFaces += areas2d(f) <= 0.0 ? 1 : 0;
-    within += (ratio >= 0.9 && ratio <= 1.1) ? 1 : 0;
-  }
-  if (m == 0)
-  {
-    return;
-  }
-  result->AreaRatioMin = result->AreaRatio.minCoeff();
-  result->AreaRatioMax = result->AreaRatio.maxCoeff();
-  result->AreaRatioMean = result->AreaRatio.mean();
-  result->AreaRatioStd =
-    std::sqrt((result->AreaRatio.array() - result->AreaRatioMean).square().mean());
-  result->FractionWithin10Percent = static_cast<double>(within) / static_cast<double>(m);
+  AreaRatioStatistics statistics;
+  ComputeAreaRatioStatistics(V, UV, F, &statistics);
+  result->AreaRatio = std::move(statistics.AreaRatio);
+  result->AreaRatioMin = statistics.Min;
+  result->AreaRatioMax = statistics.Max;
+  result->AreaRatioMean = statistics.Mean;
+  result->AreaRatioStd = statistics.Std;
+  result->FractionWithin10Percent = statistics.FractionWithin10Percent;
+  result->InvertedFaces = statistics.InvertedFaces;
 }
 
 Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixXd& conformalUV,
   const std::vector<std::vector<int>>& loops, int exteriorLoop,
   const std::vector<Eigen::Vector2d>& holeCenters, const std::vector<double>& holeRadii,
   const Eigen::VectorXd& vertexImportance, const std::vector<double>& holeScales,
-  const OMTOptions& options, AreaPreservingResult* result, bool correctCentroidBias)
+  const OMTOptions& options, AreaPreservingResult* result, bool correctCentroidBias,
+  int faceAreaRefinementSteps)
 {
   const auto start = std::chrono::steady_clock::now();
   if (result == nullptr)
@@ -353,94 +433,132 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
   // Exact total pi despite rounding.
   targets *= Pi / targets.sum();
 
-  // Reference problem: the conformal image with its own 2-D barycentric areas
-  // (holes at their conformal size). Its continuous answer is the identity, so
-  // its placement minus the conformal positions is the discretisation bias of
-  // the centroid rule on this very mesh (see the .cxx header comment).
-  Eigen::VectorXd referenceTargets(ns);
-  referenceTargets.head(nv) = VertexAreas(sites.topRows(nv), mesh3d.F);
-  for (int h = 0; h < numberOfHoles; ++h)
-  {
-    referenceTargets(nv + h) = Pi * holeRadii[h] * holeRadii[h];
-  }
-  if (!(referenceTargets.array() > 0.0).all())
-  {
-    return Status(StatusCode::InvalidParameter,
-      "Area-preserving map: the conformal map has vertices with no 2-D area (degenerate faces)");
-  }
-  referenceTargets *= Pi / referenceTargets.sum();
-
-  OMTOptions stageOptions = options;
-  if (options.Progress)
-  {
-    stageOptions.Progress = [&options](double fraction)
-    { return options.Progress(0.2 * fraction); };
-  }
-  OMTResult reference;
-  Status status = correctCentroidBias
-    ? SolveSemiDiscreteOMTOnDisk(sites, referenceTargets, stageOptions, &reference)
-    : Status::Success();
-  if (!status.Ok())
-  {
-    return Status(status.Code, "reference problem: " + status.Message);
-  }
-  if (options.Progress)
-  {
-    stageOptions.Progress = [&options](double fraction)
-    { return options.Progress(0.2 + 0.8 * fraction); };
-  }
-  OMTResult omt;
-  status = SolveSemiDiscreteOMTOnDisk(sites, targets, stageOptions, &omt);
-  result->Iterations = omt.Iterations;
-  result->MaxRelativeAreaError = omt.MaxRelativeAreaError;
-  result->SolverSeconds = omt.Seconds + reference.Seconds;
-  result->VertexMassScale = a;
-  result->HoleMassScale = b;
-  result->TargetAreas = targets;
-  if (!status.Ok())
-  {
-    return status;
-  }
-
   std::vector<int> holeOfVertex(static_cast<std::size_t>(nv), -1);
-  std::vector<bool> onBoundary(static_cast<std::size_t>(nv), false);
   for (int l = 0, h = 0; l < numberOfLoops; ++l)
   {
     for (int k : loops[l])
     {
-      onBoundary[k] = true;
       holeOfVertex[k] = l == exteriorLoop ? -1 : h;
     }
     h += l == exteriorLoop ? 0 : 1;
   }
-  const Eigen::MatrixXd plain = PlaceOnCells(omt.Diagram, nv, loops[exteriorLoop], holeOfVertex);
-  const Eigen::MatrixXd biased = correctCentroidBias
-    ? PlaceOnCells(reference.Diagram, nv, loops[exteriorLoop], holeOfVertex)
-    : plain;
   const std::vector<std::vector<int>> rings = VertexRings(nv, mesh3d.F);
-  Eigen::MatrixXd UV(nv, 2);
-  for (int k = 0; k < nv; ++k)
+
+  result->Iterations = 0;
+  result->ReferenceIterations = 0;
+  result->SolverSeconds = 0.0;
+  result->VertexMassScale = a;
+  result->HoleMassScale = b;
+  result->TargetAreas = targets;
+  const Eigen::MatrixXd& current = sites;
+  bool correctBias = correctCentroidBias;
+  result->BiasCorrectionSkipped = false;
   {
-    // J maps reference placements to actual ones around k (least squares on the 1-ring).
-    Eigen::Matrix2d cross = Eigen::Matrix2d::Zero(), gram = Eigen::Matrix2d::Zero();
-    for (int j : rings[k])
+    // Reference problem: the current sites with their own 2-D barycentric
+    // areas (holes at their current size). Its continuous answer is the
+    // identity, so its placement minus the sites is the discretisation bias
+    // of the centroid rule on this very mesh (see the .cxx header comment).
+    Eigen::VectorXd referenceTargets(ns);
+    referenceTargets.head(nv) = VertexAreas(current.topRows(nv), mesh3d.F);
+    for (int h = 0; h < numberOfHoles; ++h)
     {
-      const Eigen::Vector2d dp = (plain.row(j) - plain.row(k)).transpose();
-      const Eigen::Vector2d dq = (biased.row(j) - biased.row(k)).transpose();
-      cross += dp * dq.transpose();
-      gram += dq * dq.transpose();
+      referenceTargets(nv + h) = Pi * holeRadii[h] * holeRadii[h];
     }
-    const Eigen::Vector2d bias = (biased.row(k) - sites.row(k)).transpose();
-    Eigen::Vector2d corrected = plain.row(k).transpose();
-    if (correctCentroidBias && std::abs(gram.determinant()) > 1e-12 * gram.squaredNorm())
+    if (!(referenceTargets.array() > 0.0).all())
     {
-      corrected -= cross * gram.inverse() * bias;
+      return Status(StatusCode::InvalidParameter,
+        "Area-preserving map: the conformal map has vertices with no 2-D area (degenerate faces)");
     }
-    UV.row(k) = corrected.transpose();
+    referenceTargets *= Pi / referenceTargets.sum();
+
+    OMTOptions stageOptions = options;
+    if (options.Progress)
+    {
+      stageOptions.Progress = [&options](double fraction)
+      { return options.Progress(0.2 * fraction); };
+    }
+    OMTResult reference;
+    // The reference solve only estimates a bias: where it converges it does so
+    // in a few steps, so a stalled one is cut short instead of costing minutes.
+    OMTOptions referenceOptions = stageOptions;
+    referenceOptions.MaximumIterations = std::min(options.MaximumIterations, 30);
+    Status status = correctBias
+      ? SolveSemiDiscreteOMTOnDisk(current, referenceTargets, referenceOptions, &reference)
+      : Status::Success();
+    if (status.Code == StatusCode::Aborted)
+    {
+      return status;
+    }
+    if (!status.Ok())
+    {
+      // The reference problem only estimates the bias; where the conformal
+      // map is too compressed for it to converge, go on without it.
+      result->ReferenceIterations = reference.Iterations;
+      result->SolverSeconds += reference.Seconds;
+      result->BiasCorrectionSkipped = true;
+      correctBias = false;
+    }
+    if (options.Progress)
+    {
+      stageOptions.Progress = [&options](double fraction)
+      { return options.Progress(0.2 + 0.7 * fraction); };
+    }
+    OMTResult omt;
+    status = SolveSemiDiscreteOMTOnDisk(current, targets, stageOptions, &omt);
+    result->Iterations = omt.Iterations;
+    result->ReferenceIterations = correctBias ? reference.Iterations : result->ReferenceIterations;
+    result->MaxRelativeAreaError = omt.MaxRelativeAreaError;
+    result->SolverSeconds += omt.Seconds + (correctBias ? reference.Seconds : 0.0);
+    if (!status.Ok())
+    {
+      return status;
+    }
+
+    const Eigen::MatrixXd plain = PlaceOnCells(omt.Diagram, nv, loops[exteriorLoop], holeOfVertex);
+    const Eigen::MatrixXd biased =
+      correctBias ? PlaceOnCells(reference.Diagram, nv, loops[exteriorLoop], holeOfVertex) : plain;
+    Eigen::MatrixXd UV(nv, 2);
+    for (int k = 0; k < nv; ++k)
+    {
+      // J maps reference placements to actual ones around k (least squares on the 1-ring).
+      Eigen::Matrix2d cross = Eigen::Matrix2d::Zero(), gram = Eigen::Matrix2d::Zero();
+      for (int j : rings[k])
+      {
+        const Eigen::Vector2d dp = (plain.row(j) - plain.row(k)).transpose();
+        const Eigen::Vector2d dq = (biased.row(j) - biased.row(k)).transpose();
+        cross += dp * dq.transpose();
+        gram += dq * dq.transpose();
+      }
+      const Eigen::Vector2d bias = (biased.row(k) - current.row(k)).transpose();
+      Eigen::Vector2d corrected = plain.row(k).transpose();
+      if (correctBias && std::abs(gram.determinant()) > 1e-12 * gram.squaredNorm())
+      {
+        corrected -= cross * gram.inverse() * bias;
+      }
+      UV.row(k) = corrected.transpose();
+    }
+    SnapBoundary(omt.Diagram, nv, loops[exteriorLoop], holeOfVertex, UV);
+    result->UV = UV;
   }
-  SnapBoundary(omt.Diagram, nv, loops[exteriorLoop], holeOfVertex, UV);
-  result->RepairedVertices = RepairFoldOvers(mesh3d.F, plain, onBoundary, rings, UV);
-  result->UV = UV;
+  result->RefinementSteps = 0;
+  if (faceAreaRefinementSteps > 0)
+  {
+    // Face targets: 3-D areas times the importance of the face (mean of its
+    // vertices'), scaled to the 2-D area the OMT map gives the surface.
+    Eigen::VectorXd faceTargets = FaceAreas(mesh3d.V, mesh3d.F);
+    if (vertexImportance.size() == nv)
+    {
+      for (Eigen::Index f = 0; f < mesh3d.F.rows(); ++f)
+      {
+        faceTargets(f) *= (vertexImportance(mesh3d.F(f, 0)) + vertexImportance(mesh3d.F(f, 1)) +
+                            vertexImportance(mesh3d.F(f, 2))) /
+          3.0;
+      }
+    }
+    faceTargets *= SignedFaceAreas2D(result->UV, mesh3d.F).sum() / faceTargets.sum();
+    result->RefinementSteps = RefineFaceAreas(
+      mesh3d.F, faceTargets, loops[exteriorLoop], faceAreaRefinementSteps, result->UV);
+  }
   ComputeAreaRatioStatistics(mesh3d.V, result->UV, mesh3d.F, result);
   result->HoleAreas.clear();
   for (int l = 0; l < numberOfLoops; ++l)

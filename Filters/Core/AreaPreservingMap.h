@@ -50,8 +50,6 @@ struct AreaPreservingResult
   double FractionWithin10Percent = 0.0;
   /// Faces with non-positive signed 2-D area.
   int InvertedFaces = 0;
-  /// Vertices moved by the fold-over repair (see the .cxx); 0 on well-behaved input.
-  int RepairedVertices = 0;
   /// The constants of the target measure (see the header comment).
   double VertexMassScale = 0.0; // a
   double HoleMassScale = 1.0;   // b
@@ -59,10 +57,18 @@ struct AreaPreservingResult
   Eigen::VectorXd TargetAreas;
   /// Area enclosed by each inner loop in UV, in input order with the exterior loop skipped.
   std::vector<double> HoleAreas;
-  /// Newton steps, final max relative cell-area error and seconds of the OMT solve.
+  /// Newton steps, final max relative cell-area error and seconds of the OMT
+  /// solve (Iterations: the transport itself; ReferenceIterations: the
+  /// reference solve of the bias correction; SolverSeconds: both).
   int Iterations = 0;
+  int ReferenceIterations = 0;
   double MaxRelativeAreaError = 0.0;
   double SolverSeconds = 0.0;
+  /// Accepted Levenberg-Marquardt steps of the face-area refinement (see the .cxx).
+  int RefinementSteps = 0;
+  /// True when the reference problem of the bias correction did not converge
+  /// (extremely compressed conformal maps) and the plain centroids were used.
+  bool BiasCorrectionSkipped = false;
   /// Seconds of the whole map (targets, solve, placement, statistics).
   double Seconds = 0.0;
 };
@@ -80,6 +86,12 @@ struct AreaPreservingResult
 ///   correctCentroidBias  true: remove the discretisation bias of the centroid
 ///         rule measured on a reference problem (see the .cxx); false: the
 ///         paper's plain centroid rule
+///   faceAreaRefinementSteps  Levenberg-Marquardt steps at most of the
+///         face-area refinement that follows the placement (see the .cxx);
+///         0 = none (the placement of the OMT cells alone; the default until
+///         the refinement keeps the transport structure, see
+///         Documentation/AlgorithmNotes-OMT.md); 10 meets the quality targets
+///         on the real meshes
 /// Returns Ok or the failure of the OMT solve (NotConverged states the residual),
 /// InvalidParameter for inconsistent arguments (including holes that would
 /// cover the whole disk).
@@ -87,10 +99,12 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
   const std::vector<std::vector<int>>& loops, int exteriorLoop,
   const std::vector<Eigen::Vector2d>& holeCenters, const std::vector<double>& holeRadii,
   const Eigen::VectorXd& vertexImportance, const std::vector<double>& holeScales,
-  const OMTOptions& options, AreaPreservingResult* result, bool correctCentroidBias = true);
+  const OMTOptions& options, AreaPreservingResult* result, bool correctCentroidBias = true,
+  int faceAreaRefinementSteps = 0);
 
 /// Per-face area ratio (2-D area / total 2-D area) / (3-D area / total 3-D area)
-/// and its statistics, as reported in AreaPreservingResult.
+/// and its statistics, as reported in AreaPreservingResult (the arithmetic is
+/// ComputeAreaRatioStatistics in Distortion.h).
 ///   V  #V by 2 or 3 reference positions, UV  #V by 2 map, F  #F by 3
 void ComputeAreaRatioStatistics(const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV,
   const Eigen::MatrixXi& F, AreaPreservingResult* result);

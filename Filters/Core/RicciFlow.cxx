@@ -148,6 +148,14 @@ public:
   Eigen::VectorXd BoundaryTargets() const;
   void SetBoundaryTargets(const Eigen::VectorXd& x);
   std::vector<int> BoundaryOrder; // loop vertices, loop after loop
+  void FindEars(const TriangleMesh& mesh);
+  /// Vertices of loop l that the inscribed-circle rule uses (ear apexes left
+  /// out), as loop positions.
+  std::vector<size_t> CircleVertices(size_t l) const;
+  /// Length of the chord from loop position t to the next circle vertex.
+  double ChordLength(size_t l, size_t t) const;
+  /// Turning angle at loop position t of the loop with its ears cut off.
+  double ChordTurning(size_t l, size_t t) const;
   double IntrinsicRoundness() const;
   double CurvatureError() const { return (this->K - this->Target).cwiseAbs().maxCoeff(); }
   double Merit() const { return (this->K - this->Target).squaredNorm(); }
@@ -187,8 +195,22 @@ public:
   Eigen::VectorXd Target;
   std::vector<char> Boundary;
   std::vector<std::vector<int>> Loops;
-  std::vector<std::vector<int>> LoopEdges; // edge t joins Loops[l][t] and Loops[l][t + 1]
-  std::vector<double> LoopSign;            // +1 exterior, -1 inner
+  std::vector<std::vector<int>> LoopEdges;     // edge t joins Loops[l][t] and Loops[l][t + 1]
+  std::vector<std::vector<int>> LoopHalfedges; // its boundary half-edge Loops[l][t] -> [t + 1]
+  std::vector<double> LoopSign;                // +1 exterior, -1 inner
+  /// An ear: a boundary vertex of an inner loop whose only face is one
+  /// triangle (Before, Apex, After), two of its sides being boundary edges.
+  struct Ear
+  {
+    int Apex = -1, Before = -1, After = -1;
+    int HalfedgeIn = -1;    // Before -> Apex (corner at Before)
+    int HalfedgeOut = -1;   // Apex -> After (corner at Apex)
+    int HalfedgeChord = -1; // After -> Before (corner at After), never flipped
+    double ApexAngle = 0.0; // the 3-D corner angle at Apex, kept by the map
+  };
+  std::vector<Ear> Ears;
+  std::vector<std::vector<int>> LoopEarAt; // per loop position: index into Ears or -1
+  std::vector<char> NoFlip;                // per edge
   int Flips = 0;
 };
 
@@ -209,6 +231,9 @@ Status FlowSolver::Initialize(const std::vector<std::vector<int>>& loops)
   }
   this->Loops = loops;
   this->LoopEdges.assign(loops.size(), {});
+  this->LoopHalfedges.assign(loops.size(), {});
+  this->LoopEarAt.assign(loops.size(), {});
+  this->NoFlip.assign(static_cast<size_t>(this->NE), 0);
   size_t covered = 0;
   for (size_t l = 0; l < loops.size(); ++l)
   {
@@ -230,9 +255,11 @@ Status FlowSolver::Initialize(const std::vector<std::vector<int>>& loops)
       }
       this->Boundary[static_cast<size_t>(v)] = 1;
       this->LoopEdges[l].push_back(this->T.Edge(h));
+      this->LoopHalfedges[l].push_back(h);
     }
     covered += loop.size();
     this->BoundaryOrder.insert(this->BoundaryOrder.end(), loop.begin(), loop.end());
+    this->LoopEarAt[l].assign(loop.size(), -1);
   }
   if (static_cast<int>(covered) != boundaryHalfedges)
   {
@@ -470,7 +497,7 @@ int FlowSolver::FlipToDelaunay()
     queued[static_cast<size_t>(e)] = 0;
     const int h = this->T.EdgeHalfedgeOf(e);
     const int t = this->T.Twin(h);
-    if (t < 0)
+    if (t < 0 || this->NoFlip[static_cast<size_t>(e)])
     {
       continue;
     }
@@ -609,8 +636,113 @@ void FlowSolver::AssembleHessian(Eigen::SparseMatrix<double>& H, bool project) c
   H.setFromTriplets(entries.begin(), entries.end());
 }
 
+// Ears of the inner loops. With all three of its vertices on the hole's
+// circle an ear triangle is inverted (the loop runs clockwise round the hole),
+// so the rule treats the ear's two boundary edges as one chord, its interior
+// edge: the circle passes through the other loop vertices and the apex lies
+// off it, inside the hole, with the ear keeping its 3-D apex angle. Exterior
+// ears are left alone (on the unit circle they are counter-clockwise).
+void FlowSolver::FindEars(const TriangleMesh& mesh)
+{
+  for (size_t l = 0; l < this->Loops.size(); ++l)
+  {
+    if (this->LoopSign[l] > 0.0)
+    {
+      continue;
+    }
+    const size_t m = this->Loops[l].size();
+    std::vector<Ear> found;
+    std::vector<size_t> positions;
+    for (size_t t = 0; t < m; ++t)
+    {
+      const int hOut = this->LoopHalfedges[l][t];
+      const int hIn = this->LoopHalfedges[l][(t + m - 1) % m];
+      if (IntrinsicTriangulation::Face(hOut) != IntrinsicTriangulation::Face(hIn))
+      {
+        continue;
+      }
+      Ear ear;
+      ear.Apex = this->Loops[l][t];
+      ear.Before = this->Loops[l][(t + m - 1) % m];
+      ear.After = this->Loops[l][(t + 1) % m];
+      ear.HalfedgeIn = hIn;
+      ear.HalfedgeOut = hOut;
+      ear.HalfedgeChord = IntrinsicTriangulation::Next(hOut);
+      if (this->T.Twin(ear.HalfedgeChord) < 0)
+      {
+        continue; // a lone triangle: nothing to cut off
+      }
+      const Eigen::VectorXd p = mesh.V.row(ear.Apex).transpose();
+      const Eigen::VectorXd u = mesh.V.row(ear.Before).transpose() - p;
+      const Eigen::VectorXd w = mesh.V.row(ear.After).transpose() - p;
+      const double cross =
+        std::sqrt(std::max(0.0, u.squaredNorm() * w.squaredNorm() - u.dot(w) * u.dot(w)));
+      ear.ApexAngle = std::atan2(cross, u.dot(w));
+      if (!(ear.ApexAngle > 0.0 && ear.ApexAngle < Pi))
+      {
+        continue; // degenerate: Initialize refuses such a face anyway
+      }
+      found.push_back(ear);
+      positions.push_back(t);
+    }
+    // Two neighbouring ears would be one lone triangle; the cut loop needs 3 vertices.
+    if (found.empty() || m - found.size() < 3)
+    {
+      continue;
+    }
+    for (size_t k = 0; k < found.size(); ++k)
+    {
+      this->LoopEarAt[l][positions[k]] = static_cast<int>(this->Ears.size());
+      this->NoFlip[static_cast<size_t>(this->T.Edge(found[k].HalfedgeChord))] = 1;
+      this->Ears.push_back(found[k]);
+    }
+  }
+}
+
+std::vector<size_t> FlowSolver::CircleVertices(size_t l) const
+{
+  std::vector<size_t> keep;
+  for (size_t t = 0; t < this->Loops[l].size(); ++t)
+  {
+    if (this->LoopEarAt[l][t] < 0)
+    {
+      keep.push_back(t);
+    }
+  }
+  return keep;
+}
+
+double FlowSolver::ChordLength(size_t l, size_t t) const
+{
+  const size_t m = this->Loops[l].size();
+  const int ear = this->LoopEarAt[l][(t + 1) % m];
+  const int e = ear >= 0 ? this->T.Edge(this->Ears[static_cast<size_t>(ear)].HalfedgeChord)
+                         : this->LoopEdges[l][t];
+  return this->L[static_cast<size_t>(e)];
+}
+
+double FlowSolver::ChordTurning(size_t l, size_t t) const
+{
+  const size_t m = this->Loops[l].size();
+  double k = this->K(this->Loops[l][t]);
+  const int next = this->LoopEarAt[l][(t + 1) % m], previous = this->LoopEarAt[l][(t + m - 1) % m];
+  if (next >= 0)
+  {
+    k += this->Theta[static_cast<size_t>(this->Ears[static_cast<size_t>(next)].HalfedgeIn)];
+  }
+  if (previous >= 0)
+  {
+    k += this->Theta[static_cast<size_t>(this->Ears[static_cast<size_t>(previous)].HalfedgeChord)];
+  }
+  return k;
+}
+
 // The targets of the inscribed-polygon rule for the current boundary lengths,
-// in BoundaryOrder.
+// in BoundaryOrder. On a loop with ears the polygon is the loop with its ears
+// cut off: an ear's apex gets the turning angle pi - (3-D apex angle), its
+// neighbours the rule's turning angle less their (current) corner angle in
+// the ear, scaled so that the ear's three angles total pi. Every loop's
+// targets still total +-2 pi.
 void FlowSolver::RuleTargets(Eigen::VectorXd& rule) const
 {
   rule.resize(static_cast<Eigen::Index>(this->BoundaryOrder.size()));
@@ -619,16 +751,43 @@ void FlowSolver::RuleTargets(Eigen::VectorXd& rule) const
   for (size_t l = 0; l < this->Loops.size(); ++l)
   {
     const size_t m = this->Loops[l].size();
-    chords.resize(m);
-    for (size_t t = 0; t < m; ++t)
+    const std::vector<size_t> keep = this->CircleVertices(l);
+    const size_t n = keep.size();
+    chords.resize(n);
+    for (size_t k = 0; k < n; ++k)
     {
-      chords[t] = this->L[static_cast<size_t>(this->LoopEdges[l][t])];
+      chords[k] = this->ChordLength(l, keep[k]);
     }
     InscribedCentralAngles(chords, angles);
+    for (size_t k = 0; k < n; ++k)
+    {
+      rule(offset + static_cast<Eigen::Index>(keep[k])) =
+        this->LoopSign[l] * 0.5 * (angles[(k + n - 1) % n] + angles[k]);
+    }
     for (size_t t = 0; t < m; ++t)
     {
-      rule(offset + static_cast<Eigen::Index>(t)) =
-        this->LoopSign[l] * 0.5 * (angles[(t + m - 1) % m] + angles[t]);
+      const int index = this->LoopEarAt[l][t];
+      if (index < 0)
+      {
+        continue;
+      }
+      const Ear& ear = this->Ears[static_cast<size_t>(index)];
+      const double rest = Pi - ear.ApexAngle;
+      double before = this->Theta[static_cast<size_t>(ear.HalfedgeIn)];
+      double after = this->Theta[static_cast<size_t>(ear.HalfedgeChord)];
+      const double sum = before + after;
+      if (std::isfinite(sum) && sum > 0.0)
+      {
+        before *= rest / sum;
+        after *= rest / sum;
+      }
+      else
+      {
+        before = after = 0.5 * rest;
+      }
+      rule(offset + static_cast<Eigen::Index>(t)) = rest;
+      rule(offset + static_cast<Eigen::Index>((t + m - 1) % m)) -= before;
+      rule(offset + static_cast<Eigen::Index>((t + 1) % m)) -= after;
     }
     offset += static_cast<Eigen::Index>(m);
   }
@@ -652,24 +811,25 @@ void FlowSolver::SetBoundaryTargets(const Eigen::VectorXd& x)
   }
 }
 
-// Develops each boundary loop from its edge lengths and turning angles (no
-// layout of the interior needed) and measures how far it is from its fitted circle.
+// Develops each boundary loop (its ears cut off) from its edge lengths and
+// turning angles (no layout of the interior needed) and measures how far it is
+// from its fitted circle.
 double FlowSolver::IntrinsicRoundness() const
 {
   double worst = 0.0;
   for (size_t l = 0; l < this->Loops.size(); ++l)
   {
-    const std::vector<int>& loop = this->Loops[l];
-    const size_t m = loop.size();
-    Eigen::MatrixXd P(static_cast<Eigen::Index>(m), 2);
+    const std::vector<size_t> keep = this->CircleVertices(l);
+    const size_t n = keep.size();
+    Eigen::MatrixXd P(static_cast<Eigen::Index>(n), 2);
     Complex p(0.0, 0.0), dir(1.0, 0.0);
     double heading = 0.0;
-    for (size_t t = 0; t < m; ++t)
+    for (size_t k = 0; k < n; ++k)
     {
-      P(static_cast<Eigen::Index>(t), 0) = p.real();
-      P(static_cast<Eigen::Index>(t), 1) = p.imag();
-      p += this->L[static_cast<size_t>(this->LoopEdges[l][t])] * dir;
-      heading += this->K(loop[(t + 1) % m]);
+      P(static_cast<Eigen::Index>(k), 0) = p.real();
+      P(static_cast<Eigen::Index>(k), 1) = p.imag();
+      p += this->ChordLength(l, keep[k]) * dir;
+      heading += this->ChordTurning(l, keep[(k + 1) % n]);
       dir = std::polar(1.0, heading);
     }
     Eigen::Vector2d center;
@@ -824,7 +984,8 @@ void CenterByDiskAutomorphism(Eigen::MatrixXd& X, const Eigen::VectorXd& weights
 /// x_0..x_k, G(x_0)..G(x_k): x_{k+1} = G(x_k) - dG gamma, gamma minimising
 /// |f_k - dF gamma| with f = G(x) - x. The weights of the combination sum to
 /// one, so every loop keeps its total turning. Falls back to G(x_k) when the
-/// combination would ask for turning angles beyond +-pi/2.
+/// combination would ask for turning angles beyond +-pi/2 (or, where the rule
+/// itself asks for more, as at ears, beyond the rule's angle + 0.25).
 Eigen::VectorXd AndersonStep(
   const std::vector<Eigen::VectorXd>& X, const std::vector<Eigen::VectorXd>& G)
 {
@@ -844,14 +1005,44 @@ Eigen::VectorXd AndersonStep(
   }
   const Eigen::VectorXd gamma = dF.colPivHouseholderQr().solve(fk);
   Eigen::VectorXd next = G[static_cast<size_t>(k)] - dG * gamma;
-  if (!next.allFinite() || next.cwiseAbs().maxCoeff() > 0.5 * Pi)
+  if (!next.allFinite())
   {
     return G[static_cast<size_t>(k)];
+  }
+  for (Eigen::Index i = 0; i < next.size(); ++i)
+  {
+    // Ear apexes and their neighbours have large targets of their own.
+    const double limit = std::max(0.5 * Pi, std::fabs(G[static_cast<size_t>(k)](i)) + 0.25);
+    if (std::fabs(next(i)) > limit)
+    {
+      return G[static_cast<size_t>(k)];
+    }
   }
   return next;
 }
 
 } // namespace
+
+int CountCollapsedFaces(const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F)
+{
+  int count = 0;
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  {
+    const Eigen::Vector2d a = UV.row(F(f, 0)).transpose();
+    const Eigen::Vector2d b = UV.row(F(f, 1)).transpose();
+    const Eigen::Vector2d c = UV.row(F(f, 2)).transpose();
+    const Eigen::Vector2d u = b - a, v = c - a;
+    const double twiceArea = u.x() * v.y() - u.y() * v.x();
+    const double size = std::max({ a.norm(), b.norm(), c.norm() });
+    const double edge = std::max({ u.norm(), v.norm(), (c - b).norm() });
+    if (!(twiceArea > CollapseFactor * eps * size * edge))
+    {
+      ++count;
+    }
+  }
+  return count;
+}
 
 const char* ConformalSchemeName(ConformalScheme scheme)
 {
@@ -990,6 +1181,20 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
   }
   solver.LoopSign.assign(boundaryLoops.size(), -1.0);
   solver.LoopSign[static_cast<size_t>(exterior)] = 1.0;
+  solver.FindEars(mesh);
+  // The loops without their ear apexes: the vertices on the circles.
+  std::vector<std::vector<int>> circleLoops(boundaryLoops.size());
+  for (size_t l = 0; l < boundaryLoops.size(); ++l)
+  {
+    for (size_t t : solver.CircleVertices(l))
+    {
+      circleLoops[l].push_back(boundaryLoops[l][t]);
+    }
+  }
+  for (const FlowSolver::Ear& ear : solver.Ears)
+  {
+    result->EarVertices.push_back(ear.Apex);
+  }
   if (options.Scheme == ConformalScheme::VertexScaling)
   {
     solver.FlipToDelaunay();
@@ -1276,7 +1481,7 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
   double roundness = 0.0;
   for (int l = 0; l < loopsCount; ++l)
   {
-    roundness = std::max(roundness, LoopRoundness(X, boundaryLoops[static_cast<size_t>(l)]));
+    roundness = std::max(roundness, LoopRoundness(X, circleLoops[static_cast<size_t>(l)]));
   }
   for (int v : boundaryLoops[static_cast<size_t>(exterior)])
   {
@@ -1285,7 +1490,7 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
   result->UV = X;
   for (int l = 0; l < loopsCount; ++l)
   {
-    const std::vector<int>& loop = boundaryLoops[static_cast<size_t>(l)];
+    const std::vector<int>& loop = circleLoops[static_cast<size_t>(l)];
     if (l == exterior)
     {
       continue;
@@ -1304,6 +1509,7 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
   result->Roundness = roundness;
   const Eigen::VectorXd signedAreas = SignedFaceAreas2D(X, mesh.F);
   result->InvertedFaces = static_cast<int>((signedAreas.array() <= 0.0).count());
+  result->CollapsedFaces = CountCollapsedFaces(X, mesh.F);
   result->Seconds = seconds();
   progress(1.0, "Done");
   return Status::Success();

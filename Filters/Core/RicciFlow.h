@@ -21,6 +21,17 @@
 //    and -2 pi on each inner loop (Gauss-Bonnet holds), and their fixed point
 //    is a loop that is exactly a polygon inscribed in a circle (the paper's
 //    length-proportional rule, step 4, is round only up to discretisation).
+//  - Ears. An ear is a boundary vertex whose only face is one triangle (two
+//    of its sides boundary edges). On an inner loop the ear cannot have all
+//    three vertices on the hole's circle and stay positive (the loop turns
+//    clockwise round the hole), so there the rule treats the ear's two
+//    boundary edges as one chord (its interior edge, never flipped): the
+//    circle passes through the other loop vertices, the apex gets the turning
+//    angle pi - (its 3-D corner angle) and lies off the circle, inside the
+//    hole, and the ear's two other corners are taken off their vertices'
+//    targets. Roundness, hole centres and radii are measured without the ear
+//    apexes (RicciFlowResult::EarVertices). Ears on the exterior loop stay on
+//    the unit circle (counter-clockwise there, so positive).
 //  - Newton (eq. 7, 8): Hessian dK/du assembled per triangle by the chain
 //    rule through the edge lengths (for the circle packing this is the
 //    power-dual-edge weight |e*| / |e| of eq. 7, for vertex scaling the
@@ -54,11 +65,12 @@
 //    exterior vertices are put exactly on the unit circle (a move no larger
 //    than the roundness).
 //
-// Known limits: a boundary vertex with a single triangle (an "ear") on an
-// inner loop cannot keep that triangle positive with its three vertices on
-// the hole's circle (one inverted face per such ear); a long tube closed at
-// one end shrinks exponentially towards its tip, below double precision when
-// the conformal factor spans more than about 35 (collapsed faces).
+// Known limit: a long tube closed at one end shrinks exponentially towards
+// its tip (the conformal modulus); once the conformal factor spans more than
+// about 35, faces near the tip are below what the layout resolves in double
+// precision (RicciFlowResult::CollapsedFaces > 0). The conformal map cannot be
+// bijective in doubles there; ComputeBijectiveDiskMap (BijectiveDiskMap.h) is
+// the bijective start for the OMT stage in that case.
 #ifndef OMTParam_Core_RicciFlow_h
 #define OMTParam_Core_RicciFlow_h
 
@@ -123,6 +135,15 @@ struct RicciFlowResult
   std::vector<double> HoleRadii;
   /// Original faces with non-positive signed area in UV (should be 0).
   int InvertedFaces = 0;
+  /// Original faces that are inverted or too small for double precision to
+  /// resolve their orientation (CountCollapsedFaces): long tubes closed at one
+  /// end, see the header comment. InvertedFaces <= CollapsedFaces.
+  int CollapsedFaces = 0;
+  /// Ear apexes of the inner loops (boundary vertices whose only face is one
+  /// triangle with two boundary edges). They lie off their hole's circle, which
+  /// passes through the other loop vertices; Roundness, HoleCenters and
+  /// HoleRadii are measured on the loops without them.
+  std::vector<int> EarVertices;
   /// Newton steps (linear solves) and numeric factorizations of the Hessian
   /// (a factorization is reused while it still reduces the residual fast).
   int NewtonIterations = 0;
@@ -153,6 +174,17 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
 ///   P  #P by 2 points, #P >= 3
 ///   center, radius  output
 void FitCircle(const Eigen::MatrixXd& P, Eigen::Vector2d& center, double& radius);
+
+/// Relative size below which a face counts as collapsed (CountCollapsedFaces).
+constexpr double CollapseFactor = 64.0;
+
+/// Faces of a planar map that are inverted or collapsed: twice the signed area
+/// at most CollapseFactor * machine epsilon * (largest |position| of its
+/// vertices) * (its longest side), i.e. within what rounding of the positions
+/// can change. Tiny faces near the origin are resolved, tiny faces far from it
+/// are not.
+///   UV  #V by 2 positions, F  #F by 3
+int CountCollapsedFaces(const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F);
 
 /// Roundness of a loop of planar points: max |distance to the fitted centre - radius| / radius.
 ///   UV  #V by 2 positions, loop  vertex indices

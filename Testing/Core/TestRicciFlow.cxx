@@ -17,9 +17,11 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace omtparam;
@@ -252,6 +254,142 @@ TEST(RicciFlow, ColonTubeBothSchemes)
     ASSERT_EQ(result.HoleRadii.size(), 1u);
     EXPECT_GT(result.HoleRadii[0], 0.0);
     EXPECT_LT(result.HoleRadii[0], 1.0);
+  }
+}
+
+// Glues a triangle onto the boundary edge that leaves loop vertex `t`: its new
+// apex (the edge's midpoint scaled by `scale` about the origin) becomes an ear,
+// a boundary vertex whose only face has two boundary edges.
+TriangleMesh GlueEar(const TriangleMesh& mesh, const std::vector<int>& loop, size_t t, double scale)
+{
+  TriangleMesh out = mesh;
+  const int a = loop[t], b = loop[(t + 1) % loop.size()];
+  const Eigen::RowVectorXd apex = 0.5 * scale * (mesh.V.row(a) + mesh.V.row(b));
+  out.V.conservativeResize(mesh.V.rows() + 1, Eigen::NoChange);
+  out.V.row(mesh.V.rows()) = apex;
+  out.F.conservativeResize(mesh.F.rows() + 1, Eigen::NoChange);
+  // The loop runs a -> b with the surface on its left: the new face is on the right.
+  out.F.row(mesh.F.rows()) << b, a, static_cast<int>(mesh.V.rows());
+  return out;
+}
+
+// An ear on an inner loop cannot keep all three vertices on the hole's circle
+// and stay positive: the circle passes through the other loop vertices, the
+// apex lies off it (inside the hole), and nothing is inverted. Ears on the
+// exterior loop stay on the unit circle.
+TEST(RicciFlow, EarsOnInnerLoopsStayPositive)
+{
+  const std::vector<Circle> holes = { { 0.4, 0.1, 0.2 }, { -0.35, -0.2, 0.18 } };
+  const TriangleMesh annulus = MakeAnnulus(0.4, 1.0, 10, 64);
+  const TriangleMesh domain = PlanarDelaunay(MakeCircleDomain(holes, 0.06));
+  // (mesh, ear on the exterior loop too): with the circle packing scheme an
+  // exterior ear, flattened onto the unit circle, stalls the solver (an
+  // existing limit of that scheme, not of the ear rule).
+  const std::vector<std::pair<const TriangleMesh*, bool>> cases = { { &annulus, true },
+    { &annulus, false }, { &domain, false } };
+  for (const auto& [base, exteriorEar] : cases)
+  {
+    MeshTopology baseTopology(base->NumberOfVertices(), base->F);
+    const std::vector<std::vector<int>>& baseLoops = baseTopology.BoundaryLoops();
+    const int exterior = LongestBoundaryLoop(base->V, baseLoops);
+    TriangleMesh mesh = *base;
+    std::vector<int> innerEars;
+    for (size_t l = 0; l < baseLoops.size(); ++l)
+    {
+      const bool inner = static_cast<int>(l) != exterior;
+      // Two ears on every inner loop (apex inside the hole).
+      const std::vector<size_t> where = inner ? std::vector<size_t>{ 0, baseLoops[l].size() / 2 }
+        : exteriorEar                         ? std::vector<size_t>{ 3 }
+                                              : std::vector<size_t>{};
+      for (size_t t : where)
+      {
+        if (!inner)
+        {
+          mesh = GlueEar(mesh, baseLoops[l], t, 1.05);
+          continue;
+        }
+        innerEars.push_back(mesh.NumberOfVertices());
+        // Apex inside the hole: scale about the centre of the hole's circle.
+        Eigen::MatrixXd P(static_cast<Eigen::Index>(baseLoops[l].size()), 2);
+        for (size_t q = 0; q < baseLoops[l].size(); ++q)
+        {
+          P.row(static_cast<Eigen::Index>(q)) = base->V.row(baseLoops[l][q]).head(2);
+        }
+        Eigen::Vector2d centre;
+        double radius;
+        FitCircle(P, centre, radius);
+        mesh = Translated(
+          GlueEar(Translated(mesh, -centre.x(), -centre.y(), 0.0), baseLoops[l], t, 0.85),
+          centre.x(), centre.y(), 0.0);
+      }
+    }
+    // Not a circle domain any more: stretched, and bent out of the plane.
+    for (Eigen::Index i = 0; i < mesh.V.rows(); ++i)
+    {
+      mesh.V(i, 0) *= 1.25;
+      mesh.V(i, 2) = 0.3 * mesh.V(i, 0) * mesh.V(i, 0);
+    }
+    MeshTopology topology(mesh.NumberOfVertices(), mesh.F);
+    ASSERT_EQ(topology.BoundaryLoops().size(), baseLoops.size());
+    for (ConformalScheme scheme : Schemes)
+    {
+      if (exteriorEar && scheme == ConformalScheme::CirclePacking)
+      {
+        continue;
+      }
+      SCOPED_TRACE(std::string(ConformalSchemeName(scheme)) +
+        (base == &annulus ? " annulus" : " circle domain") +
+        (exteriorEar ? " with an exterior ear" : ""));
+      RicciFlowOptions options;
+      options.Scheme = scheme;
+      RicciFlowResult result;
+      const Status status =
+        ComputeCircleDomainMap(mesh, topology.BoundaryLoops(), options, &result);
+      EXPECT_TRUE(status.Ok()) << StatusCodeName(status.Code) << ": " << status.Message;
+      if (!status.Ok())
+      {
+        continue;
+      }
+      std::vector<int> ears = result.EarVertices;
+      std::sort(ears.begin(), ears.end());
+      EXPECT_EQ(ears, innerEars);
+      EXPECT_EQ(result.InvertedFaces, 0);
+      EXPECT_EQ(result.CollapsedFaces, 0);
+      EXPECT_EQ((SignedFaceAreas2D(result.UV, mesh.F).array() <= 0.0).count(), 0);
+      EXPECT_LE(result.CurvatureError, options.CurvatureTolerance);
+      EXPECT_LE(result.Roundness, options.RoundnessTolerance);
+      EXPECT_LE(result.UV.rowwise().norm().maxCoeff(), 1.0 + 1e-12);
+      ASSERT_EQ(result.HoleCenters.size(), topology.BoundaryLoops().size() - 1);
+      size_t hole = 0;
+      for (size_t l = 0; l < topology.BoundaryLoops().size(); ++l)
+      {
+        std::vector<int> onCircle;
+        for (int v : topology.BoundaryLoops()[l])
+        {
+          if (!std::binary_search(ears.begin(), ears.end(), v))
+          {
+            onCircle.push_back(v);
+          }
+        }
+        // Roundness of the non-ear vertices; the exterior ear is on the unit circle.
+        EXPECT_LE(LoopRoundness(result.UV, onCircle), options.RoundnessTolerance);
+        if (static_cast<int>(l) == result.ExteriorLoop)
+        {
+          EXPECT_EQ(onCircle.size(), topology.BoundaryLoops()[l].size());
+          continue;
+        }
+        // The ear apexes lie strictly inside their hole's circle.
+        for (int v : topology.BoundaryLoops()[l])
+        {
+          if (std::binary_search(ears.begin(), ears.end(), v))
+          {
+            EXPECT_LT((result.UV.row(v).transpose() - result.HoleCenters[hole]).norm(),
+              result.HoleRadii[hole] * (1.0 - 1e-6));
+          }
+        }
+        ++hole;
+      }
+    }
   }
 }
 

@@ -185,7 +185,7 @@ TEST(AreaPreservingMap, UniformDiskIsCloseToIdentityAndConvergesUnderRefinement)
     const PlanarProblem p = MakePlanarProblem(synthetic::MakeDisk(rings), {});
     AreaPreservingResult plain, corrected;
     Status status = ComputeAreaPreservingMap(p.Mesh, p.UV, p.Loops, p.Exterior, {}, {},
-      Eigen::VectorXd(), {}, OMTOptions(), &plain, false);
+      Eigen::VectorXd(), {}, OMTOptions(), &plain, false, 0);
     ASSERT_TRUE(status.Ok()) << status.Message;
     status = ComputeAreaPreservingMap(
       p.Mesh, p.UV, p.Loops, p.Exterior, {}, {}, Eigen::VectorXd(), {}, OMTOptions(), &corrected);
@@ -404,4 +404,35 @@ TEST(AreaPreservingMap, CurvedSurfaceMeetsTheQualityTargets)
   EXPECT_LE(result.AreaRatioStd, 0.04);
   EXPECT_LE(result.AreaRatioMax, 2.0);
   EXPECT_GE(result.FractionWithin10Percent, 0.95);
+}
+
+TEST(AreaPreservingMap, FaceAreaRefinementFixesTheFaceAreas)
+{
+  // The paraboloid of CurvedSurfaceMeetsTheQualityTargets, on a coarser mesh:
+  // the face-area refinement must bring every face to its 3-D area share
+  // without inverting any (measured: std 0.010 -> 0.00036, max 1.004).
+  const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain({}, 0.04), {});
+  TriangleMesh lifted = p.Mesh;
+  lifted.V.conservativeResize(Eigen::NoChange, 3);
+  lifted.V.col(2) = p.UV.rowwise().squaredNorm();
+  AreaPreservingResult omtOnly, refined;
+  Status status = ComputeAreaPreservingMap(lifted, p.UV, p.Loops, p.Exterior, {}, {},
+    Eigen::VectorXd(), {}, OMTOptions(), &omtOnly, true, 0);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  status = ComputeAreaPreservingMap(lifted, p.UV, p.Loops, p.Exterior, {}, {}, Eigen::VectorXd(),
+    {}, OMTOptions(), &refined, true, 10);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  std::cout << "[ figures  ] paraboloid, " << lifted.NumberOfFaces() << " faces: std "
+            << omtOnly.AreaRatioStd << " -> " << refined.AreaRatioStd << " after "
+            << refined.RefinementSteps << " refinement steps, max " << refined.AreaRatioMax << "\n";
+  EXPECT_EQ(omtOnly.RefinementSteps, 0);
+  EXPECT_GT(refined.RefinementSteps, 0);
+  EXPECT_EQ(refined.InvertedFaces, 0);
+  EXPECT_LE(refined.AreaRatioStd, 0.002);
+  EXPECT_LE(refined.AreaRatioMax, 1.02);
+  EXPECT_LT(refined.AreaRatioStd, 0.2 * omtOnly.AreaRatioStd);
+  for (int k : p.Loops[p.Exterior])
+  {
+    EXPECT_NEAR(refined.UV.row(k).norm(), 1.0, 1e-14);
+  }
 }

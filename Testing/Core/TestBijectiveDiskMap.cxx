@@ -1,0 +1,232 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The bijective disk map (Tutte / Floater embedding with virtual hole centres
+// and area reweighting) on meshes whose conformal map is strongly distorted:
+// nothing inverted or collapsed, the exterior exactly on the unit circle, the
+// holes strictly inside and star-shaped around their centres.
+#include "BijectiveDiskMap.h"
+#include "MeshTopology.h"
+#include "RicciFlow.h"
+#include "SyntheticMeshes.h"
+#include "TriangleMesh.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace omtparam;
+using namespace omtparam::synthetic;
+
+namespace
+{
+
+/// Boundary loops with the longest (in 3-D) first.
+std::vector<std::vector<int>> ExteriorFirst(const TriangleMesh& mesh)
+{
+  MeshTopology topology(mesh.NumberOfVertices(), mesh.F);
+  std::vector<std::vector<int>> loops = topology.BoundaryLoops();
+  const int longest = LongestBoundaryLoop(mesh.V, loops);
+  std::swap(loops[0], loops[static_cast<size_t>(longest)]);
+  return loops;
+}
+
+/// A tube of radius 1 and length `height`, closed at its top by a fan: a disk
+/// whose conformal map shrinks like e^(-height) towards the cap.
+TriangleMesh MakeClosedTube(double height, int around)
+{
+  const int along = static_cast<int>(std::lround(height * around / (2.0 * 3.14159265358979)));
+  TriangleMesh mesh = MakeCylinder(1.0, height, around, along);
+  MeshTopology topology(mesh.NumberOfVertices(), mesh.F);
+  // The loop of the top ring (z = height).
+  std::vector<int> top;
+  for (const std::vector<int>& loop : topology.BoundaryLoops())
+  {
+    if (mesh.V(loop[0], 2) > 0.5 * height)
+    {
+      top = loop;
+    }
+  }
+  const int centre = mesh.NumberOfVertices();
+  mesh.V.conservativeResize(centre + 1, Eigen::NoChange);
+  mesh.V.row(centre) << 0.0, 0.0, height + 0.5;
+  const Eigen::Index faces = mesh.F.rows();
+  mesh.F.conservativeResize(faces + static_cast<Eigen::Index>(top.size()), Eigen::NoChange);
+  for (size_t t = 0; t < top.size(); ++t)
+  {
+    // The loop runs a -> b with the tube on its left: the cap is on its right.
+    mesh.F.row(faces + static_cast<Eigen::Index>(t)) << top[(t + 1) % top.size()], top[t], centre;
+  }
+  return mesh;
+}
+
+// The contract of every bijective map.
+void CheckBijective(const TriangleMesh& mesh, const std::vector<std::vector<int>>& loops,
+  const Eigen::MatrixXd& UV, const std::vector<Eigen::Vector2d>& centers)
+{
+  ASSERT_EQ(UV.rows(), mesh.NumberOfVertices());
+  ASSERT_EQ(UV.cols(), 2);
+  ASSERT_TRUE(UV.allFinite());
+  const Eigen::VectorXd areas = SignedFaceAreas2D(UV, mesh.F);
+  EXPECT_EQ((areas.array() <= 0.0).count(), 0) << "inverted faces";
+  EXPECT_EQ(CountCollapsedFaces(UV, mesh.F), 0) << "collapsed faces";
+  for (int v : loops[0])
+  {
+    EXPECT_NEAR(UV.row(v).norm(), 1.0, 4e-16);
+  }
+  std::vector<char> exterior(static_cast<size_t>(mesh.NumberOfVertices()), 0);
+  for (int v : loops[0])
+  {
+    exterior[static_cast<size_t>(v)] = 1;
+  }
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    if (!exterior[static_cast<size_t>(v)])
+    {
+      EXPECT_LT(UV.row(v).norm(), 1.0) << "vertex " << v;
+    }
+  }
+  ASSERT_EQ(centers.size(), loops.size() - 1);
+  for (size_t k = 1; k < loops.size(); ++k)
+  {
+    // Each hole is star-shaped around its centre: the fan triangles are positive.
+    const std::vector<int>& loop = loops[k];
+    const Eigen::Vector2d c = centers[k - 1];
+    EXPECT_LT(c.norm(), 1.0);
+    for (size_t t = 0; t < loop.size(); ++t)
+    {
+      const Eigen::Vector2d a = UV.row(loop[t]).transpose();
+      const Eigen::Vector2d b = UV.row(loop[(t + 1) % loop.size()]).transpose();
+      const Eigen::Vector2d u = a - b, w = c - b;
+      EXPECT_GT(u.x() * w.y() - u.y() * w.x(), 0.0) << "hole " << k << " edge " << t;
+    }
+  }
+}
+
+} // namespace
+
+// A bent tube 40 radii long closed at one end: its conformal map spans a factor
+// e^-40 in scale and collapses the faces near the cap in double precision; the
+// bijective map keeps every face.
+TEST(BijectiveDiskMap, LongClosedTubeHasNoCollapsedFace)
+{
+  TriangleMesh mesh = MakeClosedTube(40.0, 24);
+  // Bent (centreline x = z^2 / 40, curvature radius >= 20), so that no symmetry
+  // puts the cap at the centre of the disk.
+  for (Eigen::Index i = 0; i < mesh.V.rows(); ++i)
+  {
+    mesh.V(i, 0) += mesh.V(i, 2) * mesh.V(i, 2) / 40.0;
+  }
+  const std::vector<std::vector<int>> loops = ExteriorFirst(mesh);
+  ASSERT_EQ(loops.size(), 1u);
+  RicciFlowOptions flowOptions;
+  flowOptions.ExteriorLoop = 0;
+  RicciFlowResult flow;
+  ASSERT_TRUE(ComputeCircleDomainMap(mesh, loops, flowOptions, &flow).Ok());
+  EXPECT_GT(flow.CollapsedFaces, 0) << "the conformal map was expected to collapse faces";
+
+  const std::vector<const Eigen::MatrixXd*> exteriors = { &flow.UV, nullptr };
+  for (const Eigen::MatrixXd* exteriorUV : exteriors)
+  {
+    SCOPED_TRACE(exteriorUV ? "conformal exterior" : "arc-length exterior");
+    Eigen::MatrixXd UV;
+    std::vector<Eigen::Vector2d> centers;
+    BijectiveDiskMapStatistics statistics;
+    const Status status =
+      ComputeBijectiveDiskMap(mesh, loops, exteriorUV ? *exteriorUV : Eigen::MatrixXd(), &UV,
+        &centers, BijectiveDiskMapOptions(), &statistics);
+    ASSERT_TRUE(status.Ok()) << status.Message;
+    CheckBijective(mesh, loops, UV, centers);
+    EXPECT_EQ(statistics.InvertedFaces, 0);
+    EXPECT_EQ(statistics.CollapsedFaces, 0);
+    // The plain mean-value embedding shrinks like the conformal map; the
+    // reweighting undoes it.
+    EXPECT_GT(statistics.InitialCollapsedFaces, 0);
+    EXPECT_LT(statistics.AreaRatioStd, statistics.InitialAreaRatioStd);
+    if (exteriorUV)
+    {
+      // The given exterior positions are kept (projected onto the circle).
+      for (int v : loops[0])
+      {
+        EXPECT_LT((UV.row(v) - exteriorUV->row(v) / exteriorUV->row(v).norm()).norm(), 1e-15);
+      }
+    }
+  }
+}
+
+// A colon-like tube open at both ends (an annulus): the hole closed by its
+// virtual centre, strictly inside the disk.
+TEST(BijectiveDiskMap, ColonTubeKeepsTheHoleInside)
+{
+  ColonTubeParameters parameters;
+  parameters.Around = 40;
+  parameters.Along = 160;
+  const TriangleMesh mesh = MakeColonTube(parameters);
+  const std::vector<std::vector<int>> loops = ExteriorFirst(mesh);
+  ASSERT_EQ(loops.size(), 2u);
+  for (int passes : { 0, 30 })
+  {
+    SCOPED_TRACE("reweighting passes " + std::to_string(passes));
+    BijectiveDiskMapOptions options;
+    options.ReweightingIterations = passes;
+    Eigen::MatrixXd UV;
+    std::vector<Eigen::Vector2d> centers;
+    ASSERT_TRUE(
+      ComputeBijectiveDiskMap(mesh, loops, Eigen::MatrixXd(), &UV, &centers, options).Ok());
+    CheckBijective(mesh, loops, UV, centers);
+  }
+}
+
+// A disk with several holes, given the exterior positions in loop order.
+TEST(BijectiveDiskMap, DiskWithHolesAndGivenExterior)
+{
+  const TriangleMesh mesh =
+    MakeDiskWithPolygonalHoles({ { 0.4, 0.1, 0.2 }, { -0.4, 0.2, 0.15 }, { 0.0, -0.5, 0.2 } }, 24);
+  const std::vector<std::vector<int>> loops = ExteriorFirst(mesh);
+  ASSERT_EQ(loops.size(), 4u);
+  // Exterior positions: uneven but counter-clockwise, not quite on the circle.
+  const size_t m = loops[0].size();
+  Eigen::MatrixXd exterior(static_cast<Eigen::Index>(m), 2);
+  for (size_t t = 0; t < m; ++t)
+  {
+    const double s = static_cast<double>(t) / static_cast<double>(m);
+    const double angle = 2.0 * 3.14159265358979 * (s + 0.05 * std::sin(2.0 * 3.14159265358979 * s));
+    exterior.row(static_cast<Eigen::Index>(t)) << 2.0 * std::cos(angle), 2.0 * std::sin(angle);
+  }
+  Eigen::MatrixXd UV;
+  std::vector<Eigen::Vector2d> centers;
+  ASSERT_TRUE(ComputeBijectiveDiskMap(mesh, loops, exterior, &UV, &centers).Ok());
+  CheckBijective(mesh, loops, UV, centers);
+  for (size_t t = 0; t < m; ++t)
+  {
+    EXPECT_LT(
+      (UV.row(loops[0][t]) - 0.5 * exterior.row(static_cast<Eigen::Index>(t))).norm(), 1e-15);
+  }
+}
+
+TEST(BijectiveDiskMap, RejectsBadArguments)
+{
+  const TriangleMesh mesh = MakeAnnulus(0.4, 1.0, 6, 48);
+  const std::vector<std::vector<int>> loops = ExteriorFirst(mesh);
+  Eigen::MatrixXd UV;
+  std::vector<Eigen::Vector2d> centers;
+  EXPECT_EQ(ComputeBijectiveDiskMap(mesh, loops, Eigen::MatrixXd(), nullptr, &centers).Code,
+    StatusCode::InvalidParameter);
+  EXPECT_EQ(ComputeBijectiveDiskMap(mesh, {}, Eigen::MatrixXd(), &UV, &centers).Code,
+    StatusCode::NoBoundary);
+  std::vector<std::vector<int>> reversed = loops;
+  std::reverse(reversed[1].begin(), reversed[1].end());
+  EXPECT_EQ(ComputeBijectiveDiskMap(mesh, reversed, Eigen::MatrixXd(), &UV, &centers).Code,
+    StatusCode::InvalidParameter);
+  // Clockwise exterior positions.
+  Eigen::MatrixXd clockwise = mesh.V.leftCols(2);
+  clockwise.col(1) *= -1.0;
+  EXPECT_EQ(ComputeBijectiveDiskMap(mesh, loops, clockwise, &UV, &centers).Code,
+    StatusCode::InvalidParameter);
+  // Wrong shape.
+  EXPECT_EQ(ComputeBijectiveDiskMap(mesh, loops, Eigen::MatrixXd::Ones(5, 2), &UV, &centers).Code,
+    StatusCode::InvalidParameter);
+}

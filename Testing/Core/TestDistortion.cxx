@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Distortion figures of a planar map: similarity, shear, inverted faces.
+#include "Distortion.h"
+#include "SyntheticMeshes.h"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+using namespace omtparam;
+
+TEST(Distortion, SimilarityShearAndInversion)
+{
+  const TriangleMesh disk = synthetic::MakeDisk(6);
+  const Eigen::MatrixXd V = disk.V;
+  // A similarity (scale 3, rotation): no area or angle distortion.
+  Eigen::Matrix2d R;
+  R << 0.0, -3.0, 3.0, 0.0;
+  const Eigen::MatrixXd similar = V.leftCols(2) * R.transpose();
+  DistortionStatistics d;
+  ComputeDistortion(V, similar, disk.F, &d);
+  EXPECT_NEAR(d.Area.Std, 0.0, 1e-12);
+  EXPECT_NEAR(d.Area.Mean, 1.0, 1e-12);
+  EXPECT_EQ(d.Area.InvertedFaces, 0);
+  EXPECT_NEAR(d.MeanAngleErrorDegrees, 0.0, 1e-6);
+  EXPECT_NEAR(d.SigmaMax.maxCoeff(), 1.0, 1e-12);
+  EXPECT_NEAR(d.SigmaMin.minCoeff(), 1.0, 1e-12);
+  EXPECT_NEAR(d.MeanConformalDistortion, 1.0, 1e-12);
+  // Stretch x by 2: area ratio 1 after normalisation, singular values sqrt(2), 1/sqrt(2).
+  Eigen::MatrixXd stretched = V.leftCols(2);
+  stretched.col(0) *= 2.0;
+  ComputeDistortion(V, stretched, disk.F, &d);
+  EXPECT_NEAR(d.Area.Std, 0.0, 1e-12);
+  EXPECT_NEAR(d.SigmaMax(0), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(d.SigmaMin(0), 1.0 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(d.MeanConformalDistortion, 2.0, 1e-12);
+  EXPECT_GT(d.MeanAngleErrorDegrees, 1.0);
+  // Moving the centre far out inverts some of the faces around it.
+  Eigen::MatrixXd folded = V.leftCols(2);
+  folded.row(0) << 0.9, 0.0;
+  ComputeDistortion(V, folded, disk.F, &d);
+  EXPECT_GT(d.Area.InvertedFaces, 0);
+  EXPECT_EQ(d.Area.InvertedFaces, (d.SigmaMin.array() < 0.0).count());
+}
+} // namespace
