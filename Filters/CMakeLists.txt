@@ -3,7 +3,9 @@
 set(classes
   vtkParameterizationFilter
   vtkRicciFlowCircleDomain
-  vtkOMTAreaPreserving)
+  vtkOMTAreaPreserving
+  vtkNumberedCheckerboardSource
+  vtkParameterizationResample)
 
 vtk_module_add_module(OMTParam::Filters
   CLASSES ${classes}

@@ -2,5 +2,5 @@
 paraview_add_plugin(OMTParam
   VERSION "${PROJECT_VERSION}"
   MODULES OMTParam::Filters
-  SERVER_MANAGER_XML OMTParamFilters.xml
+  SERVER_MANAGER_XML OMTParamFilters.xml OMTParamResample.xml
   XML_DOCUMENTATION OFF)
