@@ -3,11 +3,12 @@
 add_library(OMTParamIO STATIC MeshFileIO.cxx Screenshot.cxx)
 target_include_directories(OMTParamIO PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(OMTParamIO PUBLIC
-  OMTParamCore
+  OMTParamCore OMTParam::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeometry
   VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry)
 set(omtparam_rendering_modules)
-foreach(module RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle IOImage)
+foreach(module RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+    RenderingContext2D RenderingContextOpenGL2 ChartsCore InteractionStyle IOImage)
   if(TARGET VTK::${module})
     list(APPEND omtparam_rendering_modules VTK::${module})
   endif()

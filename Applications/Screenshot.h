@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The picture the command-line tool writes with --screenshot.
+// The picture the command-line tool writes with --screenshot (and the
+// quick-start demo): the paper's Figs. 1, 2 and 8 in one image.
 #ifndef OMTParam_Screenshot_h
 #define OMTParam_Screenshot_h
 
@@ -10,9 +11,13 @@
 namespace omtparam_io
 {
 
-/// Renders the surface (coloured by AreaDistortion when present, otherwise by
-/// BoundaryLoop) and, when it has texture coordinates, the flat map beside it,
-/// into a PNG. Needs a display (run under xvfb-run on a headless machine).
+/// Renders into a PNG: the 3-D surface textured with the numbered
+/// checkerboard through its TCoords; the conformal disk (ConformalTCoords, or
+/// the TCoords of a conformal-only result) and the area-preserving disk, both
+/// coloured by their per-face area distortion; and the histograms of both
+/// area distortions (a VTK chart). Without texture coordinates only the
+/// surface is drawn, coloured by BoundaryLoop. Needs a display (xvfb-run -a
+/// on a headless machine).
 bool WriteScreenshot(vtkPolyData* surface, const std::string& path, std::string* error);
 
 } // namespace omtparam_io

@@ -16,10 +16,12 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkOMTAreaPreserving.h"
+#include "vtkParameterizationResample.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkRicciFlowCircleDomain.h"
 #include "vtkStringArray.h"
+#include "vtkXMLImageDataWriter.h"
 
 #include <chrono>
 #include <cmath>
@@ -72,6 +74,10 @@ options:
                        multiply the target area of their region
   --report FILE.json   write a JSON report: mesh, status, warnings, solver
                        statistics, seconds
+  --flatmap FILE.vti   also resample every point array of the result onto an
+                       image of the unit disk (area-preserving flat map, with
+                       a mask and the 3-D position of each pixel)
+  --resolution N       pixels along each side of the flat map (default 512)
   --screenshot FILE.png
                        write a picture of the surface and its map (needs a
                        display: run under xvfb-run -a on a headless machine)
@@ -89,6 +95,8 @@ struct Options
   std::string Output;
   std::string Report;
   std::string Screenshot;
+  std::string FlatMap;
+  int Resolution = 512;
   bool ConformalOnly = false;
   bool Verbose = false;
   int ExteriorBoundary = -1;
@@ -372,6 +380,23 @@ int ParseArguments(int argc, char* argv[], Options* options, bool* exitNow)
         return ArgumentError("--screenshot needs a file name");
       }
     }
+    else if (arg == "--flatmap")
+    {
+      if (!value(&options->FlatMap) || omtparam_io::Extension(options->FlatMap) != ".vti")
+      {
+        return ArgumentError("--flatmap needs a file name ending in .vti");
+      }
+    }
+    else if (arg == "--resolution")
+    {
+      std::string text;
+      char* end = nullptr;
+      if (!value(&text) || (options->Resolution = std::strtol(text.c_str(), &end, 10), *end) ||
+        options->Resolution < 1 || options->Resolution > 8192)
+      {
+        return ArgumentError("--resolution needs an integer from 1 to 8192");
+      }
+    }
     else if (arg == "--exterior-boundary")
     {
       std::string text;
@@ -601,6 +626,34 @@ int main(int argc, char* argv[])
   if (options.Verbose)
   {
     std::cerr << "wrote " << options.Output << "\n";
+  }
+  if (!options.FlatMap.empty())
+  {
+    vtkNew<vtkParameterizationResample> resample;
+    resample->AddObserver(vtkCommand::ErrorEvent, messages);
+    resample->AddObserver(vtkCommand::WarningEvent, messages);
+    resample->SetInputData(result);
+    resample->SetResolution(options.Resolution);
+    resample->Update();
+    summary.Warnings.insert(
+      summary.Warnings.end(), messages->Warnings.begin(), messages->Warnings.end());
+    messages->Warnings.clear();
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetInputConnection(resample->GetOutputPort());
+    writer->SetFileName(options.FlatMap.c_str());
+    writer->SetCompressorTypeToZLib();
+    if (resample->GetStatus() != vtkParameterizationResample::StatusOk || !writer->Write())
+    {
+      summary.Status = "WriteFailed";
+      summary.Message = resample->GetStatus() != vtkParameterizationResample::StatusOk
+        ? std::string("flat map: ") + resample->GetStatusMessage()
+        : "cannot write " + options.FlatMap;
+      return finish(ExitSolverFailed, result);
+    }
+    if (options.Verbose)
+    {
+      std::cerr << "wrote " << options.FlatMap << " (" << options.Resolution << "^2 pixels)\n";
+    }
   }
   if (!options.Screenshot.empty() &&
     !omtparam_io::WriteScreenshot(result, options.Screenshot, &error))

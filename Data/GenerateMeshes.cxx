@@ -24,8 +24,14 @@ int main(int argc, char* argv[])
 
   namespace syn = omtparam::synthetic;
   syn::ColonTubeParameters tube;
-  tube.Around = 48;
-  tube.Along = 100;
+  // A colon segment of moderate length: the conformal annulus of a tube of
+  // length L and radius r has inner radius ~exp(-L / r), and the paper's
+  // method needs that to stay well above double precision.
+  tube.Length = 100.0;
+  tube.BendAmplitude = 20.0;
+  tube.Haustra = 5;
+  tube.Around = 64;
+  tube.Along = 60;
   omtparam::TriangleMesh flipped = syn::MakeDisk(12);
   syn::FlipFaces(flipped, { 0, 5, 17 });
   const std::vector<std::pair<std::string, omtparam::TriangleMesh>> meshes = {

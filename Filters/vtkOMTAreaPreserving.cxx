@@ -3,12 +3,25 @@
 
 #include "vtkParameterizationInput.h"
 
+#include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkLogger.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkRicciFlowCircleDomain.h"
+
+#include "AreaPreservingMap.h"
+#include "BijectiveDiskMap.h"
+#include "RicciFlow.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
 
 vtkStandardNewMacro(vtkOMTAreaPreserving);
 
@@ -69,6 +82,82 @@ void vtkOMTAreaPreserving::RemoveAllHoleScales()
   }
 }
 
+namespace
+{
+/// Puts the loop whose points carry BoundaryLoop label 0 first, so that the
+/// OMT stage uses the exterior loop stage 1 chose. Returns false when the
+/// labels do not match the loops.
+bool OrderLoopsByLabels(vtkParameterizationInput& prepared, vtkDataArray* labels)
+{
+  for (size_t l = 0; l < prepared.Loops.size(); ++l)
+  {
+    const vtkIdType point = prepared.MeshToInputPoint[prepared.Loops[l].front()];
+    if (labels->GetComponent(point, 0) == 0.0)
+    {
+      std::swap(prepared.Loops[0], prepared.Loops[l]);
+      // Inner loops keep the order of the topology, as in stage 1.
+      std::sort(prepared.Loops.begin() + 1, prepared.Loops.end(),
+        [](const std::vector<int>& a, const std::vector<int>& b) { return a.front() < b.front(); });
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Vertex factors of the target areas from a point or cell importance array:
+/// a cell value multiplies the area its face contributes to its three vertices.
+bool ImportanceFactors(const vtkParameterizationInput& prepared, vtkDataArray* array,
+  bool isCellArray, Eigen::VectorXd* factors, std::string* error)
+{
+  const Eigen::Index numberOfVertices = prepared.Mesh.V.rows();
+  auto valid = [](double value) { return std::isfinite(value) && value > 0.0; };
+  if (!isCellArray)
+  {
+    factors->resize(numberOfVertices);
+    for (Eigen::Index v = 0; v < numberOfVertices; ++v)
+    {
+      const double value = array->GetComponent(prepared.MeshToInputPoint[v], 0);
+      if (!valid(value))
+      {
+        *error = std::string("importance array ") + array->GetName() +
+          " has a value that is not a positive number at point " +
+          std::to_string(prepared.MeshToInputPoint[v]) + ": use values > 0";
+        return false;
+      }
+      (*factors)(v) = value;
+    }
+    return true;
+  }
+  if (array->GetNumberOfTuples() != prepared.Mesh.F.rows())
+  {
+    *error = std::string("importance cell array ") + array->GetName() +
+      " does not have one value per triangle (polygons were triangulated): use a point array";
+    return false;
+  }
+  const Eigen::VectorXd faceAreas = omtparam::FaceAreas(prepared.Mesh.V, prepared.Mesh.F);
+  Eigen::VectorXd weighted = Eigen::VectorXd::Zero(numberOfVertices);
+  Eigen::VectorXd plain = Eigen::VectorXd::Zero(numberOfVertices);
+  for (Eigen::Index f = 0; f < prepared.Mesh.F.rows(); ++f)
+  {
+    const double value = array->GetComponent(f, 0);
+    if (!valid(value))
+    {
+      *error = std::string("importance array ") + array->GetName() +
+        " has a value that is not a positive number at cell " + std::to_string(f) +
+        ": use values > 0";
+      return false;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      weighted(prepared.Mesh.F(f, k)) += value * faceAreas(f);
+      plain(prepared.Mesh.F(f, k)) += faceAreas(f);
+    }
+  }
+  *factors = (plain.array() > 0.0).select(weighted.array() / plain.array(), 1.0);
+  return true;
+}
+} // namespace
+
 int vtkOMTAreaPreserving::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -79,17 +168,185 @@ int vtkOMTAreaPreserving::RequestData(
   vtkParameterizationInput prepared;
   if (!this->PrepareInput(input, prepared))
   {
+    output->Initialize();
     return 1;
   }
-  this->UpdateProgress(0.05);
+  this->UpdateProgress(0.02);
 
-  // The OMT solver is not part of this build yet: the input has been
-  // validated and is passed through with its boundary labels, nothing else.
+  // The conformal map: the ConformalTCoords array, or the TCoords of a
+  // vtkRicciFlowCircleDomain output; otherwise stage 1 runs here.
+  vtkPointData* inputPoints = input->GetPointData();
+  vtkDataArray* conformal = inputPoints->GetArray(this->ConformalTCoordsArrayName);
+  if (!conformal && input->GetFieldData()->GetArray("HoleRadii"))
+  {
+    conformal = inputPoints->GetTCoords();
+  }
+  vtkSmartPointer<vtkPolyData> stage1;
+  double progressBegin = 0.05;
+  if (!conformal || conformal->GetNumberOfComponents() != 2)
+  {
+    vtkLogF(INFO,
+      "%s: the input has no circle-domain map (%s); running Ricci Flow Circle Domain "
+      "with default settings first",
+      this->GetClassName(), this->ConformalTCoordsArrayName);
+    vtkNew<vtkRicciFlowCircleDomain> ricci;
+    ricci->SetExteriorBoundary(this->ExteriorBoundary);
+    stage1 = vtkSmartPointer<vtkPolyData>::New();
+    if (!ricci->ComputeMap(prepared, stage1, 0.05, 0.5))
+    {
+      this->Fail(output, ricci->GetStatus(), ricci->GetStatusMessage());
+      return 1;
+    }
+    conformal = stage1->GetPointData()->GetTCoords();
+    progressBegin = 0.5;
+  }
+  else if (vtkDataArray* labels = inputPoints->GetArray(this->BoundaryLoopArrayName))
+  {
+    if (!OrderLoopsByLabels(prepared, labels))
+    {
+      this->Fail(output, StatusInvalidParameter,
+        std::string("the ") + this->BoundaryLoopArrayName +
+          " array labels no boundary loop 0: rerun Ricci Flow Circle Domain");
+      return 1;
+    }
+  }
+
+  const Eigen::Index numberOfVertices = prepared.Mesh.V.rows();
+  Eigen::MatrixXd conformalUV(numberOfVertices, 2);
+  for (Eigen::Index v = 0; v < numberOfVertices; ++v)
+  {
+    const vtkIdType point = prepared.MeshToInputPoint[v];
+    conformalUV(v, 0) = conformal->GetComponent(point, 0);
+    conformalUV(v, 1) = conformal->GetComponent(point, 1);
+    if (!std::isfinite(conformalUV(v, 0)) || !std::isfinite(conformalUV(v, 1)) ||
+      conformalUV.row(v).norm() > 1.0 + 1e-6)
+    {
+      this->Fail(output, StatusInvalidParameter,
+        std::string("the conformal map ") + conformal->GetName() +
+          " is not in the unit disk at point " + std::to_string(point) +
+          ": run Ricci Flow Circle Domain first");
+      return 1;
+    }
+  }
+
+  // Where the conformal map collapses faces below double precision (long
+  // tubes closed at one end), the transport starts from a bijective disk map
+  // with the same exterior loop instead; the conformal map is still kept.
+  Eigen::MatrixXd startUV = conformalUV;
+  std::vector<Eigen::Vector2d> holeCenters;
+  std::vector<double> holeRadii;
+  const int collapsed = omtparam::CountCollapsedFaces(conformalUV, prepared.Mesh.F);
+  if (collapsed > 0)
+  {
+    vtkWarningMacro(<< "the conformal map collapses " << collapsed
+                    << " faces (below double precision): the transport starts from a bijective "
+                       "disk map with the same exterior loop instead");
+    const omtparam::Status status = omtparam::ComputeBijectiveDiskMap(
+      prepared.Mesh, prepared.Loops, conformalUV, &startUV, &holeCenters);
+    if (!status.Ok())
+    {
+      this->Fail(output, static_cast<int>(status.Code), status.Message);
+      return 1;
+    }
+  }
+  std::vector<double> holeScales;
+  for (size_t l = 1; l < prepared.Loops.size(); ++l)
+  {
+    Eigen::MatrixXd points(prepared.Loops[l].size(), 2);
+    for (size_t k = 0; k < prepared.Loops[l].size(); ++k)
+    {
+      points.row(k) = startUV.row(prepared.Loops[l][k]);
+    }
+    if (collapsed > 0)
+    {
+      // The hole is a star-shaped polygon: its area sets the hole's mass.
+      double area = 0.0;
+      for (Eigen::Index k = 0; k < points.rows(); ++k)
+      {
+        const Eigen::Index next = (k + 1) % points.rows();
+        area += points(k, 0) * points(next, 1) - points(next, 0) * points(k, 1);
+      }
+      holeRadii.push_back(std::sqrt(std::abs(0.5 * area) / 3.14159265358979323846));
+    }
+    else
+    {
+      // Hole circles fitted to the inner loops' conformal images (loop order).
+      Eigen::Vector2d center;
+      double radius = 0.0;
+      omtparam::FitCircle(points, center, radius);
+      holeCenters.push_back(center);
+      holeRadii.push_back(radius);
+    }
+    holeScales.push_back(this->HoleAreaScale * this->GetHoleScale(static_cast<int>(l) - 1));
+  }
+
+  Eigen::VectorXd importance;
+  if (this->UseImportanceArray)
+  {
+    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
+    if (!array)
+    {
+      this->Fail(output, StatusInvalidParameter,
+        "UseImportanceArray is on but no importance array is selected: select a point or cell "
+        "array");
+      return 1;
+    }
+    std::string error;
+    if (!ImportanceFactors(prepared, array, association == vtkDataObject::FIELD_ASSOCIATION_CELLS,
+          &importance, &error))
+    {
+      this->Fail(output, StatusInvalidParameter, error);
+      return 1;
+    }
+  }
+
+  omtparam::OMTOptions options;
+  options.Tolerance = this->Tolerance;
+  options.MaximumIterations = this->MaximumIterations;
+  options.Progress = MakeProgressCallback(this, progressBegin, 0.98);
+  omtparam::AreaPreservingResult result;
+  const omtparam::Status status = omtparam::ComputeAreaPreservingMap(prepared.Mesh, startUV,
+    prepared.Loops, 0, holeCenters, holeRadii, importance, holeScales, options, &result,
+    /*correctCentroidBias=*/true, this->FaceAreaRefinementSteps);
+  if (!status.Ok())
+  {
+    this->Fail(output, static_cast<int>(status.Code), status.Message);
+    return 1;
+  }
+
+  if (result.InvertedFaces > 0)
+  {
+    // Not silent: a map that is not bijective everywhere must say so.
+    vtkWarningMacro(<< result.InvertedFaces
+                    << " faces are inverted in the area-preserving map: the map is not "
+                       "bijective there");
+  }
   this->CopyInputToOutput(prepared, output);
+  if (stage1)
+  {
+    // Keep what stage 1 computed (conformal factor, circle domain, statistics).
+    output->GetPointData()->PassData(stage1->GetPointData());
+    output->GetFieldData()->PassData(stage1->GetFieldData());
+  }
+  output->GetPointData()->RemoveArray(this->ConformalTCoordsArrayName);
+  output->GetPointData()->AddArray(
+    ScatterToInputPoints(prepared, conformalUV, this->ConformalTCoordsArrayName));
+  AttachParameterization(prepared, result.UV, this->TCoordsArrayName, this->AreaDistortionArrayName,
+    this->AngleDistortionArrayName, this->OutputFlattened, output);
+  AddFieldValue(output, "OMTStartCollapsedFaces", collapsed);
+  AddFieldValue(output, "OMTIterations", result.Iterations);
+  AddFieldValue(output, "OMTReferenceIterations", result.ReferenceIterations);
+  AddFieldValue(output, "OMTMaxRelativeAreaError", result.MaxRelativeAreaError);
+  AddFieldValue(output, "OMTSeconds", result.Seconds);
+  AddFieldValue(output, "AreaRatioMax", result.AreaRatioMax);
+  AddFieldValue(output, "AreaRatioMean", result.AreaRatioMean);
+  AddFieldValue(output, "AreaRatioStd", result.AreaRatioStd);
+  AddFieldValue(output, "AreaRatioWithin10Percent", result.FractionWithin10Percent);
+  AddFieldValue(output, "InvertedFaces", result.InvertedFaces);
+  AddFieldValue(output, "OMTRefinementSteps", result.RefinementSteps);
+  AddFieldValue(output, "OMTBiasCorrectionSkipped", result.BiasCorrectionSkipped ? 1.0 : 0.0);
   this->Succeed();
-  vtkWarningMacro(<< "input validated (" << prepared.Loops.size()
-                  << " boundary loops); the optimal-transport solver is not available in this "
-                     "build, so the geometry is passed through without texture coordinates");
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -99,6 +356,7 @@ void vtkOMTAreaPreserving::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+  os << indent << "FaceAreaRefinementSteps: " << this->FaceAreaRefinementSteps << "\n";
   os << indent << "HoleAreaScale: " << this->HoleAreaScale << "\n";
   os << indent << "HoleScales:";
   for (double scale : this->HoleScales)

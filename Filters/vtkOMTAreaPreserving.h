@@ -56,6 +56,20 @@ public:
 
   ///@{
   /**
+   * Levenberg-Marquardt steps, at most, that fit every face's 2-D area to its
+   * 3-D share after the transport map has placed the vertices at their cells'
+   * centroids (0 = the paper's plain centroid map). The centroid rule
+   * preserves the area of every vertex's cell but cannot give each face its
+   * own area; a few steps bring the per-face area-ratio std from ~0.1-0.3 to
+   * ~0.01 on real meshes, never creating an inverted face (see
+   * Documentation/AlgorithmNotes-OMT.md). Default 10.
+   */
+  vtkSetClampMacro(FaceAreaRefinementSteps, int, 0, 1000);
+  vtkGetMacro(FaceAreaRefinementSteps, int);
+  ///@}
+
+  ///@{
+  /**
    * Factor on the share of the disk every hole takes, relative to its share
    * in the circle domain. Default 1.
    */
@@ -104,6 +118,7 @@ protected:
 
   double Tolerance = 1e-8;
   int MaximumIterations = 100;
+  int FaceAreaRefinementSteps = 10;
   double HoleAreaScale = 1.0;
   std::vector<double> HoleScales;
   bool UseImportanceArray = false;

@@ -48,14 +48,15 @@ bool vtkRicciFlowCircleDomain::ComputeMap(
     return false;
   }
 
-  if (result.InvertedFaces > 0)
+  if (result.CollapsedFaces > 0)
   {
     // Not silent: a map that is not bijective everywhere must say so.
-    vtkWarningMacro(<< result.InvertedFaces
-                    << " faces are inverted or collapsed in the conformal map (conformal factor "
-                       "range "
+    vtkWarningMacro(<< result.CollapsedFaces << " faces (" << result.InvertedFaces
+                    << " of them inverted) are collapsed in the conformal map: its conformal "
+                       "factor spans "
                     << result.ConformalFactor.maxCoeff() - result.ConformalFactor.minCoeff()
-                    << "): the map is not bijective there");
+                    << ", beyond double precision, so it is not bijective there; the "
+                       "area-preserving stage starts from a bijective map instead");
   }
   this->CopyInputToOutput(prepared, output);
   AttachParameterization(prepared, result.UV, this->TCoordsArrayName, this->AreaDistortionArrayName,
@@ -86,6 +87,7 @@ bool vtkRicciFlowCircleDomain::ComputeMap(
   AddFieldValue(output, "RicciFlowCurvatureError", result.CurvatureError);
   AddFieldValue(output, "RicciFlowRoundness", result.Roundness);
   AddFieldValue(output, "RicciFlowInvertedFaces", result.InvertedFaces);
+  AddFieldValue(output, "RicciFlowCollapsedFaces", result.CollapsedFaces);
   AddFieldValue(output, "RicciFlowSeconds", result.Seconds);
   return true;
 }

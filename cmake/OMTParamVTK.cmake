@@ -13,6 +13,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   IOXML IOLegacy IOPLY IOGeometry
   OPTIONAL_COMPONENTS
   Python WrappingPythonCore RenderingCore RenderingOpenGL2 RenderingFreeType
+  RenderingAnnotation RenderingContext2D RenderingContextOpenGL2
   InteractionStyle IOImage ChartsCore ViewsContext2D)
 message(STATUS "OMTParam: VTK ${VTK_VERSION}${ParaView_VERSION_STRING}")
 
@@ -82,4 +83,5 @@ add_subdirectory(Applications)
 add_subdirectory(Data)
 if(BUILD_TESTING)
   add_subdirectory(Filters/Testing)
+  add_subdirectory(Testing/Benchmarks)
 endif()

@@ -35,9 +35,6 @@ double FieldValue(vtkPolyData* output, const char* name)
 const std::map<std::string, std::string>& KnownDefects()
 {
   static const std::map<std::string, std::string> defects = {
-    { "colon_caecum_gca00060.vtp",
-      "1 inverted face: an 'ear' triangle with all three vertices on an inner loop cannot stay "
-      "positive when the loop becomes a circle" },
     { "colon_rectosigmoid_gca00060.vtp",
       "a tube closed at one end: the conformal factor spans ~46 (scale 1e-20), below double "
       "precision, so ~22k faces collapse" },
@@ -86,12 +83,12 @@ TEST_P(RealMeshRicciFlow, ConvergesRoundAndNotInverted)
   EXPECT_EQ(outside, 0) << "texture coordinates outside the closed unit disk";
   EXPECT_EQ(offCircle, 0) << "exterior-loop points off the unit circle";
 
-  const double inverted = FieldValue(output, "RicciFlowInvertedFaces");
+  const double inverted = FieldValue(output, "RicciFlowCollapsedFaces");
   const auto known = KnownDefects().find(name);
   if (known != KnownDefects().end() && inverted > 0)
   {
     GTEST_SKIP() << "known defect, not fixed yet: " << known->second << " (" << inverted
-                 << " inverted faces)";
+                 << " collapsed faces)";
   }
   EXPECT_EQ(inverted, 0.0);
   std::cout << name << ": " << FieldValue(output, "RicciFlowIterations") << " Newton steps, "

@@ -48,7 +48,7 @@ with tempfile.TemporaryDirectory() as tmp:
     # --help documents every option.
     rc, out, _ = run("--help")
     check(rc == 0, "--help exits 0")
-    for option in ("--output", "--conformal-only", "--report", "--screenshot", "--verbose",
+    for option in ("--flatmap", "--resolution", "--output", "--conformal-only", "--report", "--screenshot", "--verbose",
                    "--exterior-boundary", "--scheme", "--curvature-tolerance", "--tolerance",
                    "--hole-scale", "--hole-scales", "--importance", "--help", "exit codes"):
         check(option in out, f"--help documents {option}")
@@ -64,6 +64,9 @@ with tempfile.TemporaryDirectory() as tmp:
                           ([os.path.join(data_dir, "disk.vtp"), "--hole-scale", "0"], "--hole-scale"),
                           ([os.path.join(data_dir, "disk.vtp"), "--hole-scales", "1,x"],
                            "--hole-scales"),
+                          ([os.path.join(data_dir, "disk.vtp"), "--flatmap", "x.png"], ".vti"),
+                          ([os.path.join(data_dir, "disk.vtp"), "--resolution", "0"],
+                           "--resolution"),
                           ([os.path.join(data_dir, "disk.vtp"), "--importance", "NoSuchArray"],
                            "no point or cell array")):
         rc, _, err = run(*args)
@@ -93,14 +96,21 @@ with tempfile.TemporaryDirectory() as tmp:
     # A good file: exit 0, a .vtp and a report that agree with the mesh.
     out_vtp = os.path.join(tmp, "tube.vtp")
     report = os.path.join(tmp, "tube.json")
-    rc, _, err = run(os.path.join(data_dir, "colon_tube.vtp"), "-o", out_vtp, "--report", report)
+    flatmap = os.path.join(tmp, "tube.vti")
+    rc, _, err = run(os.path.join(data_dir, "colon_tube.vtp"), "-o", out_vtp, "--report", report,
+                     "--flatmap", flatmap, "--resolution", "64")
     check(rc == 0, f"colon_tube: exit {rc}, stderr {err!r}")
     check(os.path.getsize(out_vtp) > 1000 if os.path.exists(out_vtp) else False, "colon_tube: .vtp written")
     with open(report) as f:
         data = json.load(f)
     check(data["status"] == "ok", f"report status {data['status']}")
     check(data["mesh"]["boundary_loops"] == 2, f"report loops {data['mesh']}")
-    check(data["mesh"]["triangles"] == 9600, f"report triangles {data['mesh']}")
+    check(data["mesh"]["triangles"] == 7680, f"report triangles {data['mesh']}")
+    stats = data["statistics"]
+    check(stats.get("InvertedFaces") == 0, f"report inverted faces {stats.get('InvertedFaces')}")
+    check(stats.get("AreaRatioStd", 1) <= 0.04, f"report area-ratio std {stats.get('AreaRatioStd')}")
+    check(stats.get("OMTMaxRelativeAreaError", 1) <= 1e-8, "report OMT residual")
+    check(os.path.exists(flatmap) and os.path.getsize(flatmap) > 1000, "flat map written")
 
     # Other readable formats: the same tube as .ply, .stl, .obj, .off and legacy .vtk.
     from_ply = os.path.join(tmp, "tube.ply")
@@ -111,11 +121,13 @@ with tempfile.TemporaryDirectory() as tmp:
         data = json.load(f)
     check(rc == 0 and data["mesh"]["boundary_loops"] == 2, f"reading .ply: rc {rc} {err!r}")
 
-    # The shared good meshes are accepted.
+    # The shared good meshes are accepted and mapped conformally (the
+    # area-preserving stage on each real mesh is TestRealMeshOMT's job).
     if os.path.isdir(shared_dir):
         for name in sorted(os.listdir(shared_dir)):
             if name.endswith(".vtp"):
-                rc, _, err = run(os.path.join(shared_dir, name), "-o", os.path.join(tmp, "good.vtp"))
+                rc, _, err = run(os.path.join(shared_dir, name), "-o", os.path.join(tmp, "good.vtp"),
+                                 "--conformal-only")
                 check(rc == 0, f"{name}: exit {rc}, stderr {err!r}")
 
 print(f"{checks - len(failures)} passed, {len(failures)} failed")

@@ -11,9 +11,12 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 data_dir = sys.argv[1]
 failures = []
+checks = 0
 
 
 def check(condition, what):
+    global checks
+    checks += 1
     if not condition:
         failures.append(what)
         print("FAIL:", what)
@@ -50,5 +53,14 @@ check("\n" not in rejected.GetStatusMessage() and "genus 1" in rejected.GetStatu
       rejected.GetStatusMessage())
 check(rejected.GetOutput().GetNumberOfPoints() == 0, "empty output")
 
-print(f"{7 - len(failures)} passed, {len(failures)} failed")
+tcoords = out.GetPointData().GetTCoords()
+check(tcoords is not None and tcoords.GetName() == "TCoords", "area-preserving TCoords")
+check(out.GetPointData().GetArray("ConformalTCoords") is not None, "ConformalTCoords kept")
+check(out.GetFieldData().GetArray("AreaRatioStd").GetValue(0) <= 0.04, "area-ratio std <= 0.04")
+check(out.GetFieldData().GetArray("InvertedFaces").GetValue(0) == 0, "no inverted face")
+board = omtparam.vtkNumberedCheckerboardSource()
+board.Update()
+check(board.GetOutput().GetDimensions() == (512, 512, 1), "checkerboard 8 x 64 pixels")
+
+print(f"{checks - len(failures)} passed, {len(failures)} failed")
 sys.exit(1 if failures else 0)

@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Benchmarks (programs, not tests): run by hand, results recorded in
+# Documentation/benchmarks/. Needs the VTK side for reading the real meshes.
+add_executable(BenchmarkParameterization BenchmarkParameterization.cxx)
+# vtkParameterizationInput.h is a private header of the VTK module.
+target_include_directories(BenchmarkParameterization PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+target_link_libraries(BenchmarkParameterization PRIVATE
+  OMTParam::Filters OMTParamIO OMTParamCore Eigen3::Eigen CGAL::CGAL)
+# CGAL's parameterizers use Eigen's sparse solvers only when told Eigen is there.
+target_compile_definitions(BenchmarkParameterization PRIVATE CGAL_EIGEN3_ENABLED)
+include(${CMAKE_CURRENT_SOURCE_DIR}/Resampling.cmake)
