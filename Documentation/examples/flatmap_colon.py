@@ -122,6 +122,10 @@ def main():
     conformal.UpdatePipeline()
     check_status(conformal, "Ricci Flow Circle Domain")
     area = OMTAreaPreserving(Input=conformal)  # noqa: F821
+    # Long colon segments compress one end of the conformal annulus strongly;
+    # on this one the transport reaches ~3e-8 rather than the default 1e-8,
+    # which is far below what a picture can show.
+    area.Tolerance = 1e-7
     area.UpdatePipeline()
     check_status(area, "OMT Area Preserving")
     # The flat map: every point array resampled onto an image of the unit disk.

@@ -64,3 +64,15 @@ if(OMTPARAM_PYTHON_BUILD_DIR AND OMTPARAM_USE_PARAVIEW AND OMTPARAM_PVPYTHON)
       -P "${CMAKE_CURRENT_SOURCE_DIR}/TestInstall.cmake")
   set_tests_properties(Install.PythonAndPlugin PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
 endif()
+
+# The documented pvpython flat-map example runs as written (colon segment ->
+# mean-curvature flat map, .vti and .png) at a small resolution.
+if(OMTPARAM_USE_PARAVIEW AND OMTPARAM_PVPYTHON AND EXISTS "${OMTPARAM_SHARED_MESHES_DIR}")
+  add_test(NAME Examples.FlatMapColon
+    COMMAND "${OMTPARAM_PVPYTHON}" --force-offscreen-rendering
+      "${PROJECT_SOURCE_DIR}/Documentation/examples/flatmap_colon.py"
+      --plugin "${OMTPARAM_PLUGIN_BUILD_DIR}/OMTParam.so"
+      --mesh "${OMTPARAM_SHARED_MESHES_DIR}/colon_descending_gca00060.vtp"
+      --resolution 128 --output "${CMAKE_CURRENT_BINARY_DIR}/flatmap_colon")
+  set_tests_properties(Examples.FlatMapColon PROPERTIES TIMEOUT 600)
+endif()
