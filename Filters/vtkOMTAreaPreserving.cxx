@@ -168,8 +168,7 @@ int vtkOMTAreaPreserving::RequestData(
   vtkParameterizationInput prepared;
   if (!this->PrepareInput(input, prepared))
   {
-    output->Initialize();
-    return 1;
+    return 1; // the output stays empty
   }
   this->UpdateProgress(0.02);
 

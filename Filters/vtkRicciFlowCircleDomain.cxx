@@ -102,8 +102,7 @@ int vtkRicciFlowCircleDomain::RequestData(
   vtkParameterizationInput prepared;
   if (!this->PrepareInput(input, prepared))
   {
-    output->Initialize();
-    return 1;
+    return 1; // the output stays empty
   }
   this->UpdateProgress(0.05);
   if (this->ComputeMap(prepared, output, 0.05, 1.0))
