@@ -9,3 +9,8 @@ target_link_libraries(BenchmarkParameterization PRIVATE
 # CGAL's parameterizers use Eigen's sparse solvers only when told Eigen is there.
 target_compile_definitions(BenchmarkParameterization PRIVATE CGAL_EIGEN3_ENABLED)
 include(${CMAKE_CURRENT_SOURCE_DIR}/Resampling.cmake)
+
+# Stage 1 alone, both conformal schemes.
+add_executable(BenchmarkRicciFlow BenchmarkRicciFlow.cxx)
+target_include_directories(BenchmarkRicciFlow PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+target_link_libraries(BenchmarkRicciFlow PRIVATE OMTParam::Filters OMTParamIO OMTParamCore)
