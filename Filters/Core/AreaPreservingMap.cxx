@@ -451,6 +451,7 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
   result->HoleMassScale = b;
   result->TargetAreas = targets;
   const Eigen::MatrixXd& current = sites;
+  Eigen::MatrixXd plainUV; // the placement without bias correction (fallback)
   bool correctBias = correctCentroidBias;
   result->BiasCorrectionSkipped = false;
   {
@@ -539,10 +540,19 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     }
     SnapBoundary(omt.Diagram, nv, loops[exteriorLoop], holeOfVertex, UV);
     result->UV = UV;
+    if (correctBias)
+    {
+      plainUV = plain;
+      SnapBoundary(omt.Diagram, nv, loops[exteriorLoop], holeOfVertex, plainUV);
+    }
   }
   result->RefinementSteps = 0;
-  if (faceAreaRefinementSteps > 0)
+  auto refine = [&](Eigen::MatrixXd& uv)
   {
+    if (faceAreaRefinementSteps <= 0)
+    {
+      return 0;
+    }
     // Face targets: 3-D areas times the importance of the face (mean of its
     // vertices'), scaled to the 2-D area the OMT map gives the surface.
     Eigen::VectorXd faceTargets = FaceAreas(mesh3d.V, mesh3d.F);
@@ -555,11 +565,28 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
           3.0;
       }
     }
-    faceTargets *= SignedFaceAreas2D(result->UV, mesh3d.F).sum() / faceTargets.sum();
-    result->RefinementSteps = RefineFaceAreas(
-      mesh3d.F, faceTargets, loops[exteriorLoop], faceAreaRefinementSteps, result->UV);
-  }
+    faceTargets *= SignedFaceAreas2D(uv, mesh3d.F).sum() / faceTargets.sum();
+    return RefineFaceAreas(mesh3d.F, faceTargets, loops[exteriorLoop], faceAreaRefinementSteps, uv);
+  };
+  result->RefinementSteps = refine(result->UV);
   ComputeAreaRatioStatistics(mesh3d.V, result->UV, mesh3d.F, result);
+  if (result->InvertedFaces > 0 && plainUV.rows() == nv)
+  {
+    // The bias correction is only an estimate (from the reference solve);
+    // where its placement ends with inverted faces, the plain centroids are
+    // tried too and the map with fewer inverted faces (then lower std) kept.
+    AreaPreservingResult alternative = *result;
+    alternative.UV = plainUV;
+    alternative.RefinementSteps = refine(alternative.UV);
+    ComputeAreaRatioStatistics(mesh3d.V, alternative.UV, mesh3d.F, &alternative);
+    if (alternative.InvertedFaces < result->InvertedFaces ||
+      (alternative.InvertedFaces == result->InvertedFaces &&
+        alternative.AreaRatioStd < result->AreaRatioStd))
+    {
+      *result = alternative;
+      result->BiasCorrectionSkipped = true;
+    }
+  }
   result->HoleAreas.clear();
   for (int l = 0; l < numberOfLoops; ++l)
   {

@@ -172,17 +172,24 @@ inline double NormalizeAngle(double angle)
 Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
   DiskPowerDiagram* diagram, int numberOfThreads)
 {
+  return ComputeDiskPowerDiagram(
+    sites, weights, Eigen::VectorXd::Zero(weights.size()), diagram, numberOfThreads);
+}
+
+Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
+  const Eigen::VectorXd& weightCorrections, DiskPowerDiagram* diagram, int numberOfThreads)
+{
   if (diagram == nullptr)
   {
     return Status(StatusCode::InvalidParameter, "ComputeDiskPowerDiagram: null output");
   }
   const Eigen::Index n = sites.rows();
-  if (sites.cols() != 2 || weights.size() != n)
+  if (sites.cols() != 2 || weights.size() != n || weightCorrections.size() != n)
   {
     return Status(StatusCode::InvalidParameter,
       "ComputeDiskPowerDiagram: expected #S by 2 sites and #S weights");
   }
-  if (!sites.allFinite() || !weights.allFinite())
+  if (!sites.allFinite() || !weights.allFinite() || !weightCorrections.allFinite())
   {
     return Status(
       StatusCode::InvalidParameter, "ComputeDiskPowerDiagram: non-finite site position or weight");
@@ -216,6 +223,11 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
   const double* X = sites.data();
   const double* Y = sites.data() + n;
   const double* W = weights.data();
+  const double* WL = weightCorrections.data();
+  // w_a - w_b of the double-double weights: the high parts of close weights
+  // subtract exactly, so the difference keeps its relative accuracy even when
+  // |w| is many orders of magnitude above it (sites 1e-11 apart, |w| ~ 0.1).
+  auto weightDifference = [W, WL](int a, int b) { return (W[a] - W[b]) + (WL[a] - WL[b]); };
 
   std::vector<int> visibleSites;
   visibleSites.reserve(rt.number_of_vertices());
@@ -289,11 +301,37 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
       for (std::size_t f = begin; f < end; ++f)
       {
         // Relative to corner a: z.e_b = (|e_b|^2 + w_a - w_b) / 2, same for c.
-        const int a = faces[f][0], b = faces[f][1], c = faces[f][2];
+        // Corner a is the one opposite the longest side: then both sides from
+        // a are differences of the closest sites, and a face with two sites
+        // 1e-11 apart (and one far away) keeps the short side to full relative
+        // accuracy instead of as the difference of two rounded long ones.
+        int a = faces[f][0], b = faces[f][1], c = faces[f][2];
+        {
+          auto squared = [X, Y](int p, int q)
+          {
+            const double dx = X[p] - X[q], dy = Y[p] - Y[q];
+            return dx * dx + dy * dy;
+          };
+          const double ab = squared(a, b), bc = squared(b, c), ca = squared(c, a);
+          if (ab >= bc && ab >= ca)
+          {
+            const int t = a; // rotate (a, b, c) -> (c, a, b)
+            a = c;
+            c = b;
+            b = t;
+          }
+          else if (ca >= ab && ca >= bc)
+          {
+            const int t = a; // rotate (a, b, c) -> (b, c, a)
+            a = b;
+            b = c;
+            c = t;
+          }
+        }
         const double bx = X[b] - X[a], by = Y[b] - Y[a];
         const double cx = X[c] - X[a], cy = Y[c] - Y[a];
-        const double rb = 0.5 * (bx * bx + by * by + W[a] - W[b]);
-        const double rc = 0.5 * (cx * cx + cy * cy + W[a] - W[c]);
+        const double rb = 0.5 * (bx * bx + by * by + weightDifference(a, b));
+        const double rc = 0.5 * (cx * cx + cy * cy + weightDifference(a, c));
         const double det = bx * cy - by * cx;
         centres[2 * f] = X[a] + (rb * cy - rc * by) / det;
         centres[2 * f + 1] = Y[a] + (rc * bx - rb * cx) / det;
@@ -311,7 +349,7 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
         e.Nx = ex / length;
         e.Ny = ey / length;
         // Cell A: (x - y_A).n <= (L^2 + w_A - w_B) / (2 L).
-        e.C = e.Nx * X[e.A] + e.Ny * Y[e.A] + 0.5 * (length + (W[e.A] - W[e.B]) / length);
+        e.C = e.Nx * X[e.A] + e.Ny * Y[e.A] + 0.5 * (length + weightDifference(e.A, e.B) / length);
         const double dx = -e.Ny, dy = e.Nx;
         double tLow = -Infinity, tHigh = Infinity;
         if (e.RightFace >= 0)

@@ -63,6 +63,14 @@ struct DiskPowerDiagram
 Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
   DiskPowerDiagram* diagram, int numberOfThreads = 0);
 
+/// As above for double-double weights w_i = weights_i + weightCorrections_i
+/// (|weightCorrections_i| <= ulp(weights_i) / 2): the combinatorics use the
+/// rounded weights, the geometry the differences w_i - w_j to about 32 digits.
+/// Needed when sites are so close (|y_i - y_j| ~ 1e-11) that the edge offsets
+/// (w_i - w_j) / |y_i - y_j| lose all their digits in plain double weights.
+Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
+  const Eigen::VectorXd& weightCorrections, DiskPowerDiagram* diagram, int numberOfThreads = 0);
+
 } // namespace omtparam
 
 #endif

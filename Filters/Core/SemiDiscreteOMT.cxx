@@ -44,6 +44,26 @@ Eigen::SparseMatrix<double> AssembleHessian(
   return H;
 }
 
+/// (high, low) + delta as a normalised double-double (high', low') (Knuth's TwoSum).
+void AddDoubleDouble(const Eigen::VectorXd& high, const Eigen::VectorXd& low,
+  const Eigen::VectorXd& delta, Eigen::VectorXd* sumHigh, Eigen::VectorXd* sumLow)
+{
+  const Eigen::Index n = high.size();
+  sumHigh->resize(n);
+  sumLow->resize(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    const double a = high(i), b = delta(i);
+    const double s = a + b;
+    const double bb = s - a;
+    const double err = (a - (s - bb)) + (b - bb);
+    const double t = low(i) + err;
+    const double h = s + t; // fast renormalisation: |s| >= |t| up to rounding
+    (*sumHigh)(i) = h;
+    (*sumLow)(i) = t - (h - s);
+  }
+}
+
 double MaxRelativeError(const Eigen::VectorXd& areas, const Eigen::VectorXd& targets)
 {
   return ((areas - targets).array().abs() / targets.array()).maxCoeff();
@@ -103,9 +123,14 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
   }
 
   // Weights w_i = |y_i|^2 + 2 h_i; w = 0 is the Voronoi start h_i = -|y_i|^2 / 2.
+  // The weights are kept as double-double numbers (weights + weightsLow): the
+  // cells of sites 1e-11 apart depend on w_i - w_j to far more digits than a
+  // double w ~ 0.1 carries (PowerDiagramDisk.h).
   Eigen::VectorXd weights = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd weightsLow = Eigen::VectorXd::Zero(n);
   DiskPowerDiagram diagram;
-  Status status = ComputeDiskPowerDiagram(sites, weights, &diagram, options.NumberOfThreads);
+  Status status =
+    ComputeDiskPowerDiagram(sites, weights, weightsLow, &diagram, options.NumberOfThreads);
   if (!status.Ok())
   {
     return status;
@@ -121,7 +146,7 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
 
   auto finish = [&](int iterations, double error)
   {
-    result->Heights = 0.5 * (weights - sites.rowwise().squaredNorm());
+    result->Heights = 0.5 * ((weights - sites.rowwise().squaredNorm()) + weightsLow);
     result->Heights.array() -= result->Heights.dot(targetAreas) / total;
     result->CellAreas = diagram.CellAreas;
     result->CellCentroids = diagram.CellCentroids;
@@ -141,6 +166,7 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
   double residual = (diagram.CellAreas - targetAreas).norm();
   const double initialError = std::max(error, options.Tolerance * 1.0000001);
   int iteration = 0;
+  double lastStep = 1.0;
   for (; error >= options.Tolerance; ++iteration)
   {
     if (iteration >= options.MaximumIterations)
@@ -174,10 +200,13 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
     const Eigen::VectorXd direction = solver.Solve(targetAreas - diagram.CellAreas).col(0);
 
     // Damping (KMT 2019): halve until no cell falls below epsilon and the
-    // residual decreases by the factor (1 - t/2).
-    double step = 1.0;
+    // residual decreases by the factor (1 - t/2). The first trial is 4x the
+    // last accepted step (capped at 1): in the early phase of clustered sites
+    // the accepted steps grow from ~1e-17 by about that factor per Newton
+    // step, and starting every line search at 1 cost ~50 diagrams each.
+    double step = std::min(1.0, 4.0 * lastStep);
     DiskPowerDiagram trial;
-    Eigen::VectorXd trialWeights;
+    Eigen::VectorXd trialWeights, trialWeightsLow;
     for (int halving = 0;; ++halving)
     {
       if (halving > 60)
@@ -187,22 +216,31 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
           "OMT: the damped Newton line search failed at step " + std::to_string(iteration) +
             " (largest relative cell-area error " + Format(error) + ")");
       }
-      trialWeights = weights + 2.0 * step * direction;
-      status = ComputeDiskPowerDiagram(sites, trialWeights, &trial, options.NumberOfThreads);
+      AddDoubleDouble(weights, weightsLow, 2.0 * step * direction, &trialWeights, &trialWeightsLow);
+      status = ComputeDiskPowerDiagram(
+        sites, trialWeights, trialWeightsLow, &trial, options.NumberOfThreads);
       if (!status.Ok())
       {
         return status;
       }
       const double trialResidual = (trial.CellAreas - targetAreas).norm();
-      if (trial.CellAreas.minCoeff() >= epsilon && trialResidual <= (1.0 - 0.5 * step) * residual)
+      // The l2 test of KMT is blind to cells far smaller than the largest
+      // ones: once the big cells sit at their rounding floor (||A - nu|| ~
+      // 1e-14) it rejects steps that still fix cells of 1e-10 of pi. The
+      // same sufficient decrease of the largest relative error is accepted too.
+      const bool decreases = trialResidual <= (1.0 - 0.5 * step) * residual ||
+        MaxRelativeError(trial.CellAreas, targetAreas) <= (1.0 - 0.5 * step) * error;
+      if (trial.CellAreas.minCoeff() >= epsilon && decreases)
       {
         residual = trialResidual;
+        lastStep = step;
         break;
       }
       step *= 0.5;
       ++result->StepHalvings;
     }
     weights.swap(trialWeights);
+    weightsLow.swap(trialWeightsLow);
     diagram = std::move(trial);
     error = MaxRelativeError(diagram.CellAreas, targetAreas);
   }

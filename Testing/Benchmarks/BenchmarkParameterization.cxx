@@ -12,6 +12,7 @@
 //                             [--only SUBSTRING] [--no-cgal] [--cgal-iterations N]
 //                             [--refinement-steps N (default 10; 0 = OMT placement alone)]
 #include "AreaPreservingMap.h"
+#include "BijectiveDiskMap.h"
 #include "Distortion.h"
 #include "MeshFileIO.h"
 #include "RicciFlow.h"
@@ -27,6 +28,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -250,9 +252,42 @@ std::vector<Row> RunMesh(const fs::path& path, const Options& options)
     rows.push_back(ours);
     return rows;
   }
+  // As vtkOMTAreaPreserving: where the conformal map collapses faces below
+  // double precision, the transport starts from a bijective disk map with the
+  // same exterior loop, its holes sized by their polygons' areas.
+  Eigen::MatrixXd startUV = flow.UV;
+  std::vector<Eigen::Vector2d> holeCenters = flow.HoleCenters;
+  std::vector<double> holeRadii = flow.HoleRadii;
+  const int collapsed = CountCollapsedFaces(flow.UV, mesh.F);
+  if (collapsed > 0)
+  {
+    status = ComputeBijectiveDiskMap(mesh, loops, flow.UV, &startUV, &holeCenters);
+    if (!status.Ok())
+    {
+      ours.Seconds = Since(start);
+      ours.Note = "bijective start failed: " + status.Message;
+      rows.push_back(ours);
+      return rows;
+    }
+    holeRadii.clear();
+    for (std::size_t l = 0; l < loops.size(); ++l)
+    {
+      if (static_cast<int>(l) == flow.ExteriorLoop)
+      {
+        continue;
+      }
+      double area = 0.0;
+      for (std::size_t k = 0; k < loops[l].size(); ++k)
+      {
+        const int a = loops[l][k], b = loops[l][(k + 1) % loops[l].size()];
+        area += startUV(a, 0) * startUV(b, 1) - startUV(b, 0) * startUV(a, 1);
+      }
+      holeRadii.push_back(std::sqrt(std::abs(0.5 * area) / 3.14159265358979323846));
+    }
+  }
   AreaPreservingResult map;
-  status = ComputeAreaPreservingMap(mesh, flow.UV, loops, flow.ExteriorLoop, flow.HoleCenters,
-    flow.HoleRadii, Eigen::VectorXd(), {}, OMTOptions(), &map, true, options.RefinementSteps);
+  status = ComputeAreaPreservingMap(mesh, startUV, loops, flow.ExteriorLoop, holeCenters, holeRadii,
+    Eigen::VectorXd(), {}, OMTOptions(), &map, true, options.RefinementSteps);
   ours.Seconds = Since(start);
   ours.Stage2 = std::to_string(map.Iterations) + ", " + Fixed(map.Seconds, 2);
   if (!status.Ok())
@@ -264,6 +299,11 @@ std::vector<Row> RunMesh(const fs::path& path, const Options& options)
   ComputeDistortion(mesh.V, map.UV, mesh.F, &ours.Distortion);
   ours.HasStatistics = true;
   ours.Note = std::to_string(map.RefinementSteps) + " face-area refinement steps";
+  if (collapsed > 0)
+  {
+    ours.Note += ", started from the bijective disk map (" + std::to_string(collapsed) +
+      " collapsed conformal faces)";
+  }
   if (map.BiasCorrectionSkipped)
   {
     ours.Note += ", bias correction skipped";

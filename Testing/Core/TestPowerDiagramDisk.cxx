@@ -318,3 +318,34 @@ TEST(PowerDiagramDisk, HundredThousandSitesTileTheDisk)
   std::cout << "[ figures  ] 100k-site clipped power diagram: " << seconds << " s\n";
   EXPECT_NEAR(d.CellAreas.sum(), Pi, 1e-11);
 }
+
+// Two sites 1e-11 apart with weights ~0.3: the bisector sits at
+// (L + (w_1 - w_2) / L) / 2 from the first site, so an error of one ulp of
+// 0.3 in the weights moves it by ~3e-6. With double-double weights
+// (high + correction) the cap it cuts keeps its closed-form area to 1e-12.
+TEST(PowerDiagramDisk, DoubleDoubleWeightsResolveSitesOneE11Apart)
+{
+  Eigen::MatrixXd sites(2, 2);
+  sites << 0.3, 0.0, 0.3 + 1e-11, 0.0;
+  const double L = sites(1, 0) - sites(0, 0); // exact (Sterbenz)
+  const double offset = 1e-3;                 // bisector 1e-3 beyond the first site
+  const double dw = (2.0 * offset - L) * L;   // w_1 - w_2
+  // w_1 = 0.3 + dw as a double-double (TwoSum), w_2 = 0.3.
+  const double high = 0.3 + dw;
+  const double bb = high - 0.3;
+  const double low = (0.3 - (high - bb)) + (dw - bb);
+  Eigen::VectorXd weights(2), corrections(2);
+  weights << high, 0.3;
+  corrections << low, 0.0;
+  DiskPowerDiagram diagram;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, weights, corrections, &diagram).Ok());
+  const double c = sites(0, 0) + 0.5 * (L + dw / L);
+  const double cap = CapArea(c);
+  EXPECT_NEAR(diagram.CellAreas(1) / cap, 1.0, 1e-12);
+  EXPECT_NEAR(diagram.CellAreas(0) / (Pi - cap), 1.0, 1e-12);
+  DiskPowerDiagram rounded;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, weights, &rounded).Ok());
+  std::cout << "[ figures  ] sites 1e-11 apart: relative cap error "
+            << diagram.CellAreas(1) / cap - 1.0 << " (double-double weights), "
+            << rounded.CellAreas(1) / cap - 1.0 << " (weights rounded to double)\n";
+}

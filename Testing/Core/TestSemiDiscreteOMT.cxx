@@ -134,6 +134,46 @@ TEST(SemiDiscreteOMT, MeasureIsPreservedCellByCell)
   EXPECT_NEAR(result.Heights.dot(targets), 0.0, 1e-12);
 }
 
+// Conformal maps of long tubes squeeze sites to 1e-11 of each other
+// (amoeba_annulus) while their targets stay ~1/n of pi: the cells of such a
+// cluster are set by weight differences far below one ulp of the weights, and
+// their tiny targets are invisible to the l2 residual. Both once stalled the
+// solver (relative error 1e-4); it must reach the tolerance.
+TEST(SemiDiscreteOMT, ConvergesWithSitesOneE11Apart)
+{
+  const int spread = 400;
+  Eigen::MatrixXd sites(spread + 4, 2);
+  sites.topRows(spread) = RandomSitesInDisk(spread, 8);
+  // A cluster in general position (no three collinear, no four cocircular).
+  const double offsets[4][2] = { { 0.0, 0.0 }, { 1.0, 0.2 }, { 0.3, 1.1 }, { -0.6, 0.7 } };
+  for (int k = 0; k < 4; ++k)
+  {
+    sites(spread + k, 0) = 0.31 + 1e-11 * offsets[k][0];
+    sites(spread + k, 1) = -0.17 + 1e-11 * offsets[k][1];
+  }
+  std::mt19937 generator(5);
+  std::uniform_real_distribution<double> uniform(0.5, 2.0);
+  Eigen::VectorXd targets(spread + 4);
+  for (int i = 0; i < spread + 4; ++i)
+  {
+    targets(i) = uniform(generator);
+  }
+  targets.tail(4) *= 1e-3; // and small targets next to big ones
+  targets *= Pi / targets.sum();
+  OMTOptions options;
+  OMTResult result;
+  const Status status = SolveSemiDiscreteOMTOnDisk(sites, targets, options, &result);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  std::cout << "[ figures  ] cluster 1e-11 apart: " << result.Iterations << " Newton steps, "
+            << result.StepHalvings << " halvings, error " << result.MaxRelativeAreaError << "\n";
+  EXPECT_LT(result.MaxRelativeAreaError, options.Tolerance);
+  EXPECT_LE(result.Iterations, 50);
+  for (int i = 0; i < spread + 4; ++i)
+  {
+    EXPECT_NEAR(result.CellAreas(i) / targets(i), 1.0, 1e-8) << "cell " << i;
+  }
+}
+
 TEST(SemiDiscreteOMT, ReportsNonConvergenceAbortAndBadInput)
 {
   const Eigen::MatrixXd sites = RandomSitesInDisk(500, 8);

@@ -38,12 +38,13 @@ const std::map<std::string, std::string>& KnownDefects()
 {
   static const std::map<std::string, std::string> defects = {
     { "amoeba_annulus.vtp",
-      "the conformal map compresses the sites so much that cell areas lose precision: the "
-      "transport stalls near 1e-4" },
+      "the transport converges (35 steps, 1.7e-10) but the map misses the quality targets: "
+      "1 inverted face, std 0.057, max 2.4" },
     { "colon_descending_gca00060.vtp",
-      "the transport stalls near 1.6e-8 (tolerance 1e-8) for the same precision reason" },
+      "the transport converges (~25 steps, 5e-9) but 5 faces stay inverted, max 2.8, std 0.041" },
     { "colon_rectosigmoid_gca00060.vtp",
-      "the conformal map collapses faces below double precision (tube closed at one end)" },
+      "the conformal map collapses faces below double precision (tube closed at one end); from "
+      "the bijective disk map the OMT line search fails at step 0 (near-coincident sites)" },
     { "colon_caecum_gca00060.vtp",
       "a few faces next to an inner-loop ear stay ~90x too large (std ~0.95)" },
     { "colon_splenic_gca00020.vtp", "std 0.042, just above 0.04 (1k faces, coarse)" },
