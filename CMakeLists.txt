@@ -14,6 +14,9 @@ option(OMTPARAM_CORE_ONLY "Build only the VTK-free algorithm core and its tests"
 option(OMTPARAM_USE_PARAVIEW
   "Build against ParaView (adds the plugin); OFF builds the VTK module alone against VTK >= 9.1" ON)
 option(BUILD_TESTING "Build the tests" ON)
+option(OMTPARAM_SANITIZE
+  "Build with AddressSanitizer + UndefinedBehaviorSanitizer (C++ tests and the CLI only: no Python wrapping, no plugin)"
+  OFF)
 
 set(OMTPARAM_SHARED_MESHES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/meshes"
   CACHE PATH "Folder of real meshes used by the tests and benchmarks (absent: those tests say so)")
@@ -22,6 +25,20 @@ set(OMTPARAM_SHARED_MESHES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/meshe
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
+# Sanitizers on everything this project compiles (core, module, CLI, tests). The
+# Python wrapping and the ParaView plugin are not built then: a sanitized shared
+# library loaded into an uninstrumented python/pvpython would need LD_PRELOAD.
+if(OMTPARAM_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "OMTPARAM_SANITIZE needs GCC or Clang")
+  endif()
+  set(omtparam_sanitize_flags
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${omtparam_sanitize_flags})
+  add_link_options(-fsanitize=address,undefined)
+  message(STATUS "OMTParam: AddressSanitizer + UndefinedBehaviorSanitizer build")
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)

@@ -14,6 +14,8 @@
 #include "Distortion.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace
@@ -237,11 +239,16 @@ void AttachParameterization(const vtkParameterizationInput& prepared, const Eige
     array->SetNumberOfValues(named.second->size());
     for (Eigen::Index f = 0; f < named.second->size(); ++f)
     {
-      array->SetValue(f, (*named.second)(f));
+      // A (nearly) zero-area 3-D face can have an unbounded distortion: it is
+      // reported as the largest double, never as Inf or NaN.
+      const double value = (*named.second)(f);
+      array->SetValue(f, std::isfinite(value) ? value : std::numeric_limits<double>::max());
     }
     output->GetCellData()->RemoveArray(named.first);
     output->GetCellData()->AddArray(array);
   }
+  // ParaView colours a new output by its active scalars: show the area distortion.
+  output->GetCellData()->SetActiveScalars(areaDistortionName);
 
   if (flatten)
   {

@@ -42,7 +42,7 @@ vtk_module_build(
   SOVERSION 0)
 
 set(OMTPARAM_PYTHON_BUILD_DIR "")
-if(TARGET VTK::WrappingPythonCore)
+if(TARGET VTK::WrappingPythonCore AND NOT OMTPARAM_SANITIZE)
   vtk_module_wrap_python(
     MODULES ${omtparam_modules}
     PYTHON_PACKAGE omtparam
@@ -58,9 +58,13 @@ if(TARGET VTK::WrappingPythonCore)
     "${OMTPARAM_PYTHON_BUILD_DIR}/omtparam/__init__.py" COPYONLY)
   install(FILES "${CMAKE_CURRENT_SOURCE_DIR}/Wrapping/Python/omtparam/__init__.py"
     DESTINATION "${omtparam_python_destination}/omtparam")
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Wrapping/Python/omtparam/paraview_helpers.py"
+    "${OMTPARAM_PYTHON_BUILD_DIR}/omtparam/paraview_helpers.py" COPYONLY)
+  install(FILES "${CMAKE_CURRENT_SOURCE_DIR}/Wrapping/Python/omtparam/paraview_helpers.py"
+    DESTINATION "${omtparam_python_destination}/omtparam")
 endif()
 
-if(OMTPARAM_USE_PARAVIEW)
+if(OMTPARAM_USE_PARAVIEW AND NOT OMTPARAM_SANITIZE)
   paraview_plugin_scan(
     PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPlugin/paraview.plugin"
     PROVIDES_PLUGINS omtparam_plugins
@@ -83,5 +87,8 @@ add_subdirectory(Applications)
 add_subdirectory(Data)
 if(BUILD_TESTING)
   add_subdirectory(Filters/Testing)
-  add_subdirectory(Testing/Benchmarks)
+  if(NOT OMTPARAM_SANITIZE) # the sanitizer build runs tests, not benchmarks
+    add_subdirectory(Testing/Benchmarks)
+  endif()
+  add_subdirectory(Testing/Fuzz)
 endif()

@@ -180,7 +180,8 @@ Status ValidatePolyAnnulus(
     if (out.NumberOfZeroAreaFaces > 0)
     {
       out.Warnings.push_back(Count(out.NumberOfZeroAreaFaces, "triangle has", "triangles have") +
-        " zero area: the solvers tolerate a few, vtkCleanPolyData with a tolerance removes them");
+        " zero area: the Ricci flow usually stops on them; vtkCleanPolyData with a tolerance "
+        "removes them");
     }
   }
 

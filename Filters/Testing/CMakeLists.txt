@@ -36,8 +36,9 @@ if(OMTPARAM_PYTHON_BUILD_DIR)
     ENVIRONMENT "PYTHONPATH=${OMTPARAM_PYTHON_BUILD_DIR}" TIMEOUT 300)
 endif()
 
-# ParaView: pvpython loads the plugin and creates both filter proxies.
-if(OMTPARAM_USE_PARAVIEW)
+# ParaView: pvpython loads the plugin and creates both filter proxies. (Not in
+# the sanitizer build, which builds neither the plugin nor the Python module.)
+if(OMTPARAM_USE_PARAVIEW AND NOT OMTPARAM_SANITIZE)
   find_program(OMTPARAM_PVPYTHON NAMES pvpython)
   if(OMTPARAM_PVPYTHON)
     add_test(NAME ParaView.LoadPlugin
@@ -67,7 +68,7 @@ endif()
 
 # The documented pvpython flat-map example runs as written (colon segment ->
 # mean-curvature flat map, .vti and .png) at a small resolution.
-if(OMTPARAM_USE_PARAVIEW AND OMTPARAM_PVPYTHON AND EXISTS "${OMTPARAM_SHARED_MESHES_DIR}")
+if(OMTPARAM_USE_PARAVIEW AND NOT OMTPARAM_SANITIZE AND OMTPARAM_PVPYTHON AND EXISTS "${OMTPARAM_SHARED_MESHES_DIR}")
   add_test(NAME Examples.FlatMapColon
     COMMAND "${OMTPARAM_PVPYTHON}" --force-offscreen-rendering
       "${PROJECT_SOURCE_DIR}/Documentation/examples/flatmap_colon.py"
@@ -75,4 +76,59 @@ if(OMTPARAM_USE_PARAVIEW AND OMTPARAM_PVPYTHON AND EXISTS "${OMTPARAM_SHARED_MES
       --mesh "${OMTPARAM_SHARED_MESHES_DIR}/colon_descending_gca00060.vtp"
       --resolution 128 --output "${CMAKE_CURRENT_BINARY_DIR}/flatmap_colon")
   set_tests_properties(Examples.FlatMapColon PROPERTIES TIMEOUT 600)
+endif()
+
+# The documented pvpython workflows (Documentation/examples), the regression
+# images of the textured map and the GUI smoke test. Everything that renders
+# needs an X display: the suite runs under xvfb-run (./Utilities/quickstart
+# test); RunRendering.py repeats a start that could not open the display.
+if(OMTPARAM_USE_PARAVIEW AND NOT OMTPARAM_SANITIZE AND OMTPARAM_PVPYTHON
+   AND OMTPARAM_PYTHON_BUILD_DIR)
+  set(omtparam_pv_environment
+    "PYTHONPATH=${OMTPARAM_PYTHON_BUILD_DIR}"
+    "OMTPARAM_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/texture-cache")
+  set(omtparam_pv_tests "${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  # One mesh end to end: both filters, checkerboard, two screenshots.
+  add_test(NAME Examples.OneMesh
+    COMMAND "${OMTPARAM_SYSTEM_PYTHON}" "${omtparam_pv_tests}/TestExamples.py" one_mesh
+      "${OMTPARAM_PVPYTHON}" "${OMTPARAM_PLUGIN_BUILD_DIR}/OMTParam.so"
+      "${OMTPARAM_DATA_BUILD_DIR}/circle_domain_3holes.vtp"
+      "${CMAKE_CURRENT_BINARY_DIR}/examples-one-mesh")
+  # A folder of meshes: parameterized .vtp files and a CSV of the statistics.
+  add_test(NAME Examples.Batch
+    COMMAND "${OMTPARAM_SYSTEM_PYTHON}" "${omtparam_pv_tests}/TestExamples.py" batch
+      "${OMTPARAM_PVPYTHON}" "${OMTPARAM_PLUGIN_BUILD_DIR}/OMTParam.so"
+      "${OMTPARAM_DATA_BUILD_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/examples-batch")
+  set_tests_properties(Examples.OneMesh Examples.Batch PROPERTIES
+    ENVIRONMENT "${omtparam_pv_environment}" TIMEOUT 300)
+
+  # Regression images against Filters/Testing/Data/Baseline (regenerate with
+  # TestParaViewImages.py --generate), and the proof that the threshold
+  # catches a wrong map: the map rotated by 10 degrees must fail.
+  set(omtparam_image_command
+    "${OMTPARAM_SYSTEM_PYTHON}" "${omtparam_pv_tests}/RunRendering.py" --
+    "${OMTPARAM_PVPYTHON}" "${omtparam_pv_tests}/TestParaViewImages.py"
+    --plugin "${OMTPARAM_PLUGIN_BUILD_DIR}/OMTParam.so" --data "${OMTPARAM_DATA_BUILD_DIR}"
+    --baseline "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
+    --output "${CMAKE_CURRENT_BINARY_DIR}/images")
+  foreach(mesh IN ITEMS colon_tube circle_domain_3holes disk)
+    add_test(NAME ParaView.Image.${mesh} COMMAND ${omtparam_image_command} --mesh ${mesh})
+    list(APPEND omtparam_image_tests ParaView.Image.${mesh})
+  endforeach()
+  add_test(NAME ParaView.Image.PerturbedMapFails
+    COMMAND ${omtparam_image_command} --mesh colon_tube --perturb)
+  set_tests_properties(${omtparam_image_tests} ParaView.Image.PerturbedMapFails PROPERTIES
+    ENVIRONMENT "${omtparam_pv_environment}" TIMEOUT 300)
+
+  # The real GUI: plugin through PV_PLUGIN_PATH, a script applies both filters
+  # and saves a screenshot, which is checked.
+  find_program(OMTPARAM_PARAVIEW NAMES paraview)
+  if(OMTPARAM_PARAVIEW)
+    add_test(NAME ParaView.GUISmoke
+      COMMAND "${OMTPARAM_SYSTEM_PYTHON}" "${omtparam_pv_tests}/TestExamples.py" gui
+        "${OMTPARAM_PARAVIEW}" "${OMTPARAM_PLUGIN_BUILD_DIR}/OMTParam.so"
+        "${OMTPARAM_DATA_BUILD_DIR}/colon_tube.vtp" "${CMAKE_CURRENT_BINARY_DIR}/gui-smoke")
+    set_tests_properties(ParaView.GUISmoke PROPERTIES
+      ENVIRONMENT "${omtparam_pv_environment}" TIMEOUT 600)
+  endif()
 endif()
