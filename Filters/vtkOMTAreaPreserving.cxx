@@ -176,7 +176,7 @@ int vtkOMTAreaPreserving::RequestData(
   // vtkRicciFlowCircleDomain output; otherwise stage 1 runs here.
   vtkPointData* inputPoints = input->GetPointData();
   vtkDataArray* conformal = inputPoints->GetArray(this->ConformalTCoordsArrayName);
-  if (!conformal && input->GetFieldData()->GetArray("HoleRadii"))
+  if (!conformal && input->GetFieldData()->GetAbstractArray("RicciFlowScheme"))
   {
     conformal = inputPoints->GetTCoords();
   }

@@ -75,8 +75,12 @@ bool vtkRicciFlowCircleDomain::ComputeMap(
     centers->InsertNextTuple2(result.HoleCenters[h].x(), result.HoleCenters[h].y());
     radii->InsertNextValue(result.HoleRadii[h]);
   }
-  output->GetFieldData()->AddArray(centers);
-  output->GetFieldData()->AddArray(radii);
+  if (!result.HoleRadii.empty())
+  {
+    // A disk has no hole: empty arrays would make ParaView drop the field data.
+    output->GetFieldData()->AddArray(centers);
+    output->GetFieldData()->AddArray(radii);
+  }
   vtkNew<vtkStringArray> scheme;
   scheme->SetName("RicciFlowScheme");
   scheme->InsertNextValue(omtparam::ConformalSchemeName(options.Scheme));
