@@ -597,6 +597,21 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     }
   }
   result->Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Never a silently wrong map: every vertex must be a finite point of the closed disk.
+  int outside = 0;
+  for (Eigen::Index v = 0; v < result->UV.rows(); ++v)
+  {
+    const double r = result->UV.row(v).norm();
+    outside += (std::isfinite(r) && r <= 1.0 + 1e-9) ? 0 : 1;
+  }
+  if (outside > 0)
+  {
+    return Status(StatusCode::NumericalFailure,
+      "Area-preserving map: " + std::to_string(outside) +
+        (outside == 1 ? " vertex lies" : " vertices lie") +
+        " outside the unit disk after the placement (set FaceAreaRefinementSteps to 0 or report "
+        "the mesh)");
+  }
   return Status::Success();
 }
 
