@@ -3,7 +3,7 @@
 // ../shared/data/meshes, against issue 4's targets: the transport converges to
 // the tolerance in at most 50 Newton steps, no inverted face, per-face area
 // ratio std <= 0.04, max <= 2.0, at least 95 % of the faces within +-10 %.
-#include "MeshFileIO.h"
+#include "RealMeshFixture.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -23,13 +23,7 @@
 
 namespace
 {
-const std::string SharedMeshes = OMTPARAM_SHARED_MESHES_DIR;
-
-double FieldValue(vtkPolyData* output, const char* name)
-{
-  auto* array = vtkDataArray::SafeDownCast(output->GetFieldData()->GetAbstractArray(name));
-  return array ? array->GetTuple1(0) : std::nan("");
-}
+using omtparam_testing::FieldValue;
 
 /// Meshes on which stage 2 does not meet the targets yet, with the measured
 /// cause. They are reported as skipped (with their figures), never as passing;
@@ -59,17 +53,12 @@ class RealMeshOMT : public ::testing::TestWithParam<std::string>
 TEST_P(RealMeshOMT, MeetsTheAreaTargets)
 {
   const std::string name = GetParam();
-  std::ifstream probe(SharedMeshes + "/" + name);
-  if (!probe)
+  if (!omtparam_testing::SharedMeshPresent(name))
   {
-    std::cout << "shared meshes folder absent: " << SharedMeshes << "\n";
-    const char* ci = std::getenv("CI");
-    EXPECT_FALSE(ci && std::string(ci) == "true") << "CI must have the shared meshes";
     GTEST_SKIP();
   }
-  std::string error;
-  auto surface = omtparam_io::ReadSurface(SharedMeshes + "/" + name, &error);
-  ASSERT_TRUE(surface) << error;
+  auto surface = omtparam_testing::ReadSharedMesh(name);
+  ASSERT_TRUE(surface);
 
   vtkNew<vtkRicciFlowCircleDomain> conformal;
   conformal->GlobalWarningDisplayOff();

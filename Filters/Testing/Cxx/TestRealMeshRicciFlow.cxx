@@ -2,7 +2,7 @@
 // Stage 1 through the VTK filter on every real poly-annulus in
 // ../shared/data/meshes: converges, every loop round, the exterior loop on the
 // unit circle, every texture coordinate in the closed unit disk, no inverted face.
-#include "MeshFileIO.h"
+#include "RealMeshFixture.h"
 
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -22,13 +22,7 @@
 
 namespace
 {
-const std::string SharedMeshes = OMTPARAM_SHARED_MESHES_DIR;
-
-double FieldValue(vtkPolyData* output, const char* name)
-{
-  auto* array = vtkDataArray::SafeDownCast(output->GetFieldData()->GetAbstractArray(name));
-  return array ? array->GetTuple1(0) : std::nan("");
-}
+using omtparam_testing::FieldValue;
 
 /// Known defects of stage 1 that are not fixed yet, with the reason; these
 /// meshes are reported as skipped, never as passing.
@@ -49,17 +43,12 @@ class RealMeshRicciFlow : public ::testing::TestWithParam<std::string>
 TEST_P(RealMeshRicciFlow, ConvergesRoundAndNotInverted)
 {
   const std::string name = GetParam();
-  std::ifstream probe(SharedMeshes + "/" + name);
-  if (!probe)
+  if (!omtparam_testing::SharedMeshPresent(name))
   {
-    std::cout << "shared meshes folder absent: " << SharedMeshes << "\n";
-    const char* ci = std::getenv("CI");
-    EXPECT_FALSE(ci && std::string(ci) == "true") << "CI must have the shared meshes";
     GTEST_SKIP();
   }
-  std::string error;
-  auto surface = omtparam_io::ReadSurface(SharedMeshes + "/" + name, &error);
-  ASSERT_TRUE(surface) << error;
+  auto surface = omtparam_testing::ReadSharedMesh(name);
+  ASSERT_TRUE(surface);
 
   vtkNew<vtkRicciFlowCircleDomain> filter;
   filter->GlobalWarningDisplayOff();

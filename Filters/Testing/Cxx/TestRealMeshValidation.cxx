@@ -3,7 +3,7 @@
 // every poly-annulus passes with the loop count its README gives, every mesh
 // in bad/ is rejected with its own code and a one-line message. A fixture over
 // a folder of real meshes, as geometry-central tests do.
-#include "MeshFileIO.h"
+#include "RealMeshFixture.h"
 #include "vtkParameterizationInput.h"
 
 #include <gtest/gtest.h>
@@ -15,25 +15,11 @@
 
 namespace
 {
-const std::string SharedMeshes = OMTPARAM_SHARED_MESHES_DIR;
+const std::string& SharedMeshes = omtparam_testing::SharedMeshesFolder();
 
-/// True when the shared mesh folder is there; otherwise says so (and fails in
-/// CI, which always has it).
 bool SharedMeshesPresent()
 {
-  std::ifstream probe(SharedMeshes + "/SOURCES.json");
-  if (probe)
-  {
-    return true;
-  }
-  std::cout << "shared meshes folder absent: " << SharedMeshes
-            << " (tests on real meshes skipped)\n";
-  const char* ci = std::getenv("CI");
-  if (ci && std::string(ci) == "true")
-  {
-    ADD_FAILURE() << "CI must have the shared meshes at " << SharedMeshes;
-  }
-  return false;
+  return omtparam_testing::SharedMeshPresent("SOURCES.json");
 }
 
 struct Expected
