@@ -167,6 +167,18 @@ std::vector<std::vector<int>> VertexRings(int nv, const Eigen::MatrixXi& F)
   return rings;
 }
 
+/// Number of rows of UV that are not finite points of the closed unit disk.
+int CountOutsideDisk(const Eigen::MatrixXd& UV)
+{
+  int count = 0;
+  for (Eigen::Index v = 0; v < UV.rows(); ++v)
+  {
+    const double r = UV.row(v).norm();
+    count += (std::isfinite(r) && r <= 1.0 + 1e-9) ? 0 : 1;
+  }
+  return count;
+}
+
 /// Face-area refinement (see the .cxx header comment): Levenberg-Marquardt on
 /// the relative face-area residuals r_f = (A_f(x) - T_f) / T_f, starting from
 /// the OMT placement. Exterior-loop vertices slide along the unit circle (a
@@ -193,6 +205,8 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   SparseCholeskySolver solver;
   int nonPositive = 0;
   double current = energy(UV, &nonPositive);
+  // A step may not move a vertex out of the disk either.
+  int outside = CountOutsideDisk(UV);
   double lambda = 1e-3;
   int accepted = 0;
   std::vector<Eigen::Triplet<double>> triplets;
@@ -268,12 +282,14 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
       }
       int trialNonPositive = 0;
       const double trialEnergy = energy(trial, &trialNonPositive);
-      if (trialEnergy < current && trialNonPositive <= nonPositive)
+      const int trialOutside = CountOutsideDisk(trial);
+      if (trialEnergy < current && trialNonPositive <= nonPositive && trialOutside <= outside)
       {
         improved = true;
         UV.swap(trial);
         current = trialEnergy;
         nonPositive = trialNonPositive;
+        outside = trialOutside;
         lambda = std::max(1e-6, lambda / 3.0);
         ++accepted;
       }
@@ -570,18 +586,23 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
   };
   result->RefinementSteps = refine(result->UV);
   ComputeAreaRatioStatistics(mesh3d.V, result->UV, mesh3d.F, result);
-  if (result->InvertedFaces > 0 && plainUV.rows() == nv)
+  const int outside = CountOutsideDisk(result->UV);
+  if ((result->InvertedFaces > 0 || outside > 0) && plainUV.rows() == nv)
   {
     // The bias correction is only an estimate (from the reference solve);
-    // where its placement ends with inverted faces, the plain centroids are
-    // tried too and the map with fewer inverted faces (then lower std) kept.
+    // where its placement ends outside the disk or with inverted faces, the
+    // plain centroids are tried too and the better map kept: fewer vertices
+    // outside, then fewer inverted faces, then lower std.
     AreaPreservingResult alternative = *result;
     alternative.UV = plainUV;
     alternative.RefinementSteps = refine(alternative.UV);
     ComputeAreaRatioStatistics(mesh3d.V, alternative.UV, mesh3d.F, &alternative);
-    if (alternative.InvertedFaces < result->InvertedFaces ||
-      (alternative.InvertedFaces == result->InvertedFaces &&
-        alternative.AreaRatioStd < result->AreaRatioStd))
+    const int alternativeOutside = CountOutsideDisk(alternative.UV);
+    if (alternativeOutside < outside ||
+      (alternativeOutside == outside &&
+        (alternative.InvertedFaces < result->InvertedFaces ||
+          (alternative.InvertedFaces == result->InvertedFaces &&
+            alternative.AreaRatioStd < result->AreaRatioStd))))
     {
       *result = alternative;
       result->BiasCorrectionSkipped = true;
@@ -598,17 +619,11 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
   }
   result->Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // Never a silently wrong map: every vertex must be a finite point of the closed disk.
-  int outside = 0;
-  for (Eigen::Index v = 0; v < result->UV.rows(); ++v)
-  {
-    const double r = result->UV.row(v).norm();
-    outside += (std::isfinite(r) && r <= 1.0 + 1e-9) ? 0 : 1;
-  }
-  if (outside > 0)
+  if (const int remaining = CountOutsideDisk(result->UV); remaining > 0)
   {
     return Status(StatusCode::NumericalFailure,
-      "Area-preserving map: " + std::to_string(outside) +
-        (outside == 1 ? " vertex lies" : " vertices lie") +
+      "Area-preserving map: " + std::to_string(remaining) +
+        (remaining == 1 ? " vertex lies" : " vertices lie") +
         " outside the unit disk after the placement (set FaceAreaRefinementSteps to 0 or report "
         "the mesh)");
   }
