@@ -22,6 +22,21 @@ namespace omtparam
 
 namespace
 {
+/// Largest |distance to the fitted centre - radius| over planar points (the
+/// numerator of the roundness measure); the fitted radius goes to `radius`.
+///   P  #P by 2 points
+double LargestCircleDeviation(const Eigen::MatrixXd& P, double* radius)
+{
+  Eigen::Vector2d center;
+  FitCircle(P, center, *radius);
+  double deviation = 0.0;
+  for (Eigen::Index t = 0; t < P.rows(); ++t)
+  {
+    deviation = std::max(deviation, std::fabs((P.row(t).transpose() - center).norm() - *radius));
+  }
+  return deviation;
+}
+
 constexpr double Pi = 3.14159265358979323846;
 using Complex = std::complex<double>;
 
@@ -832,14 +847,8 @@ double FlowSolver::IntrinsicRoundness() const
       heading += this->ChordTurning(l, keep[(k + 1) % n]);
       dir = std::polar(1.0, heading);
     }
-    Eigen::Vector2d center;
     double radius;
-    FitCircle(P, center, radius);
-    double r = 0.0;
-    for (Eigen::Index t = 0; t < P.rows(); ++t)
-    {
-      r = std::max(r, std::fabs((P.row(t).transpose() - center).norm() - radius));
-    }
+    double r = LargestCircleDeviation(P, &radius);
     // Closing gap of the developed polygon counts too.
     r = std::max(r, std::abs(p));
     worst = std::max(worst, r / radius);
@@ -1118,14 +1127,8 @@ double LoopRoundness(const Eigen::MatrixXd& UV, const std::vector<int>& loop)
   {
     P.row(static_cast<Eigen::Index>(t)) = UV.row(loop[t]).head(2);
   }
-  Eigen::Vector2d center;
   double radius;
-  FitCircle(P, center, radius);
-  double r = 0.0;
-  for (Eigen::Index t = 0; t < P.rows(); ++t)
-  {
-    r = std::max(r, std::fabs((P.row(t).transpose() - center).norm() - radius));
-  }
+  const double r = LargestCircleDeviation(P, &radius);
   return radius > 0.0 ? r / radius : std::numeric_limits<double>::infinity();
 }
 

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace omtparam_testing
 {
@@ -57,6 +58,22 @@ inline double FieldValue(vtkPolyData* output, const char* name)
 {
   auto* array = vtkDataArray::SafeDownCast(output->GetFieldData()->GetAbstractArray(name));
   return array ? array->GetTuple1(0) : std::nan("");
+}
+
+/// The poly-annulus meshes of the shared folder (bad/ excluded), for
+/// INSTANTIATE_TEST_SUITE_P.
+inline std::vector<std::string> GoodSharedMeshNames()
+{
+  return { "amoeba_annulus.vtp", "aphrodite_disk.vtp", "brain_fsaverage5_left_disk.vtp",
+    "colon_caecum_gca00060.vtp", "colon_descending_gca00060.vtp", "colon_rectosigmoid_gca00060.vtp",
+    "colon_splenic_gca00020.vtp", "face_alex_3holes.vtp", "face_disk.vtp", "hand_disk.vtp",
+    "lion_face_5holes.vtp" };
+}
+
+/// Test name of a mesh parameter: its file name without the extension.
+inline std::string MeshTestName(const ::testing::TestParamInfo<std::string>& info)
+{
+  return info.param.substr(0, info.param.find('.'));
 }
 
 } // namespace omtparam_testing

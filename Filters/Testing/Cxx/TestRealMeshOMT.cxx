@@ -103,10 +103,5 @@ TEST_P(RealMeshOMT, MeetsTheAreaTargets)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedMeshes, RealMeshOMT,
-  ::testing::Values("amoeba_annulus.vtp", "aphrodite_disk.vtp", "brain_fsaverage5_left_disk.vtp",
-    "colon_caecum_gca00060.vtp", "colon_descending_gca00060.vtp", "colon_rectosigmoid_gca00060.vtp",
-    "colon_splenic_gca00020.vtp", "face_alex_3holes.vtp", "face_disk.vtp", "hand_disk.vtp",
-    "lion_face_5holes.vtp"),
-  [](const ::testing::TestParamInfo<std::string>& info)
-  { return info.param.substr(0, info.param.find('.')); });
+  ::testing::ValuesIn(omtparam_testing::GoodSharedMeshNames()), omtparam_testing::MeshTestName);
 } // namespace
