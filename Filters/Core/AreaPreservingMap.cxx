@@ -38,6 +38,15 @@
 // no step may create a non-positive face, inverted faces are removed, not
 // patched: measured 0 inverted faces and std 0.005-0.03 on every real mesh
 // on which the OMT converges (Documentation/AlgorithmNotes-OMT.md).
+//
+// Untangling. Where the placement itself inverts faces (a few on the colon
+// segments and the amoeba, where the conformal map compresses a region so
+// much that neighbouring sites share one cell's worth of area), the refinement
+// cannot turn them, because no step may pass through a zero-area face. Those
+// are untangled first (UntangleInvertedFaces: each free vertex of an inverted
+// face moves into the kernel of its 1-ring, the region growing ring by ring
+// where that kernel is empty), and the refinement then restores the face
+// areas around them without inverting anything again.
 #include "AreaPreservingMap.h"
 
 #include "Distortion.h"
@@ -306,6 +315,206 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   return accepted;
 }
 
+/// Lowest distance of x to the lines of the edges opposite a vertex in its
+/// faces, signed positive on the side that makes the face counter-clockwise
+/// (the largest value is the Chebyshev centre of the kernel of the 1-ring).
+///   lines  one row (n_x, n_y, c) per face: distance = n . x - c
+double LowestEdgeDistance(const std::vector<Eigen::Vector3d>& lines, const Eigen::Vector2d& x)
+{
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& line : lines)
+  {
+    lowest = std::min(lowest, line.x() * x.x() + line.y() * x.y() - line.z());
+  }
+  return lowest;
+}
+
+} // namespace
+
+int UntangleInvertedFaces(
+  const Eigen::MatrixXi& F, const std::vector<bool>& fixed, int maximumSweeps, Eigen::MatrixXd& UV)
+{
+  const int nv = static_cast<int>(UV.rows());
+  std::vector<std::vector<int>> vertexFaces(static_cast<std::size_t>(nv));
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      vertexFaces[F(f, c)].push_back(static_cast<int>(f));
+    }
+  }
+  const std::vector<std::vector<int>> rings = VertexRings(nv, F);
+  auto nonPositiveFaces = [&]()
+  {
+    const Eigen::VectorXd areas = SignedFaceAreas2D(UV, F);
+    std::vector<int> faces;
+    for (Eigen::Index f = 0; f < areas.size(); ++f)
+    {
+      if (!(areas(f) > 0.0))
+      {
+        faces.push_back(static_cast<int>(f));
+      }
+    }
+    return faces;
+  };
+  auto relocate = [&](int v)
+  {
+    std::vector<Eigen::Vector3d> lines;
+    Eigen::Vector2d ringMean = Eigen::Vector2d::Zero();
+    for (int f : vertexFaces[v])
+    {
+      int c = 0;
+      while (F(f, c) != v)
+      {
+        ++c;
+      }
+      const Eigen::Vector2d a = UV.row(F(f, (c + 1) % 3)).transpose();
+      const Eigen::Vector2d b = UV.row(F(f, (c + 2) % 3)).transpose();
+      const Eigen::Vector2d edge = b - a;
+      const double length = edge.norm();
+      ringMean += 0.5 * (a + b);
+      if (length > 0.0)
+      {
+        const Eigen::Vector2d n(-edge.y() / length, edge.x() / length);
+        lines.emplace_back(n.x(), n.y(), n.dot(a));
+      }
+    }
+    if (lines.empty())
+    {
+      return;
+    }
+    ringMean /= static_cast<double>(vertexFaces[v].size());
+    // Where the kernel is empty, maximising the lowest distance alone would
+    // turn faces that are fine: first fewer folded faces, then the distance.
+    auto folded = [&lines](const Eigen::Vector2d& x)
+    {
+      int count = 0;
+      for (const Eigen::Vector3d& line : lines)
+      {
+        count += line.x() * x.x() + line.y() * x.y() - line.z() > 0.0 ? 0 : 1;
+      }
+      return count;
+    };
+    Eigen::Vector2d best = UV.row(v).transpose();
+    double bestValue = LowestEdgeDistance(lines, best);
+    int bestFolded = folded(best);
+    auto consider = [&](const Eigen::Vector2d& x)
+    {
+      if (x.allFinite() && x.norm() <= 1.0)
+      {
+        const double value = LowestEdgeDistance(lines, x);
+        const int count = folded(x);
+        if (count < bestFolded || (count == bestFolded && value > bestValue))
+        {
+          bestValue = value;
+          bestFolded = count;
+          best = x;
+        }
+      }
+    };
+    consider(ringMean);
+    const std::size_t n = lines.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      for (std::size_t j = i + 1; j < n; ++j)
+      {
+        for (std::size_t k = j + 1; k < n; ++k)
+        {
+          // n_l . x - t = c_l for l = i, j, k.
+          Eigen::Matrix3d system;
+          Eigen::Vector3d rhs;
+          const std::size_t rows[3] = { i, j, k };
+          for (int r = 0; r < 3; ++r)
+          {
+            system.row(r) << lines[rows[r]].x(), lines[rows[r]].y(), -1.0;
+            rhs(r) = lines[rows[r]].z();
+          }
+          const Eigen::FullPivLU<Eigen::Matrix3d> lu(system);
+          if (lu.isInvertible())
+          {
+            consider(lu.solve(rhs).head<2>());
+          }
+        }
+      }
+    }
+    // Move no farther than needed: the distance function is concave, so on
+    // the segment to the optimum it stays above a quarter of the optimum
+    // from some point t0 on; take the first such point (bisection). That
+    // keeps the neighbouring faces' areas close to what the refinement made.
+    const Eigen::Vector2d start = UV.row(v).transpose();
+    Eigen::Vector2d chosen = best;
+    if (bestValue > 0.0)
+    {
+      const double wanted = 0.25 * bestValue;
+      double low = 0.0, high = 1.0;
+      for (int iteration = 0; iteration < 40; ++iteration)
+      {
+        const double middle = 0.5 * (low + high);
+        (LowestEdgeDistance(lines, start + middle * (best - start)) >= wanted ? high : low) =
+          middle;
+      }
+      chosen = start + high * (best - start);
+    }
+    UV.row(v) = chosen.transpose();
+  };
+
+  std::vector<int> faces = nonPositiveFaces();
+  const Eigen::MatrixXd original = UV;
+  const std::size_t originalCount = faces.size();
+  int radius = 0;
+  for (int sweep = 0; sweep < maximumSweeps && !faces.empty(); ++sweep)
+  {
+    std::vector<char> moving(static_cast<std::size_t>(nv), 0);
+    std::vector<int> front;
+    for (int f : faces)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        if (!moving[F(f, c)])
+        {
+          moving[F(f, c)] = 1;
+          front.push_back(F(f, c));
+        }
+      }
+    }
+    for (int ring = 0; ring < radius; ++ring)
+    {
+      std::vector<int> next;
+      for (int v : front)
+      {
+        for (int w : rings[v])
+        {
+          if (!moving[w])
+          {
+            moving[w] = 1;
+            next.push_back(w);
+          }
+        }
+      }
+      front.swap(next);
+    }
+    for (int v = 0; v < nv; ++v)
+    {
+      if (moving[v] && !fixed[v])
+      {
+        relocate(v);
+      }
+    }
+    const std::vector<int> remaining = nonPositiveFaces();
+    radius += remaining.size() >= faces.size() ? 1 : 0;
+    faces = remaining;
+  }
+  // Where a kernel is empty a move can turn another face; never end worse.
+  if (faces.size() > originalCount)
+  {
+    UV = original;
+    return static_cast<int>(originalCount);
+  }
+  return static_cast<int>(faces.size());
+}
+
+namespace
+{
 /// Signed area enclosed by a closed loop of UV points (positive counter-clockwise).
 double LoopArea(const Eigen::MatrixXd& UV, const std::vector<int>& loop)
 {
@@ -459,6 +668,14 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     h += l == exteriorLoop ? 0 : 1;
   }
   const std::vector<std::vector<int>> rings = VertexRings(nv, mesh3d.F);
+  std::vector<bool> onBoundary(static_cast<std::size_t>(nv), false);
+  for (const auto& loop : loops)
+  {
+    for (int k : loop)
+    {
+      onBoundary[k] = true;
+    }
+  }
 
   result->Iterations = 0;
   result->ReferenceIterations = 0;
@@ -565,10 +782,6 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
   result->RefinementSteps = 0;
   auto refine = [&](Eigen::MatrixXd& uv)
   {
-    if (faceAreaRefinementSteps <= 0)
-    {
-      return 0;
-    }
     // Face targets: 3-D areas times the importance of the face (mean of its
     // vertices'), scaled to the 2-D area the OMT map gives the surface.
     Eigen::VectorXd faceTargets = FaceAreas(mesh3d.V, mesh3d.F);
@@ -582,7 +795,17 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
       }
     }
     faceTargets *= SignedFaceAreas2D(uv, mesh3d.F).sum() / faceTargets.sum();
-    return RefineFaceAreas(mesh3d.F, faceTargets, loops[exteriorLoop], faceAreaRefinementSteps, uv);
+    int steps =
+      RefineFaceAreas(mesh3d.F, faceTargets, loops[exteriorLoop], faceAreaRefinementSteps, uv);
+    if ((SignedFaceAreas2D(uv, mesh3d.F).array() <= 0.0).any())
+    {
+      // Faces the refinement could not turn: untangle them, then let the
+      // refinement restore the areas around them (it cannot invert a face).
+      UntangleInvertedFaces(mesh3d.F, onBoundary, 100, uv);
+      steps +=
+        RefineFaceAreas(mesh3d.F, faceTargets, loops[exteriorLoop], faceAreaRefinementSteps, uv);
+    }
+    return steps;
   };
   result->RefinementSteps = refine(result->UV);
   ComputeAreaRatioStatistics(mesh3d.V, result->UV, mesh3d.F, result);

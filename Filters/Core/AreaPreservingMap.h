@@ -91,7 +91,8 @@ struct AreaPreservingResult
 ///         0 = none (the placement of the OMT cells alone; the default until
 ///         the refinement keeps the transport structure, see
 ///         Documentation/AlgorithmNotes-OMT.md); 10 meets the quality targets
-///         on the real meshes
+///         on the real meshes. Faces a placement leaves inverted are
+///         untangled (1-ring kernel) whatever this value.
 /// Returns Ok or the failure of the OMT solve (NotConverged states the residual),
 /// InvalidParameter for inconsistent arguments (including holes that would
 /// cover the whole disk).
@@ -101,6 +102,25 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
   const Eigen::VectorXd& vertexImportance, const std::vector<double>& holeScales,
   const OMTOptions& options, AreaPreservingResult* result, bool correctCentroidBias = true,
   int faceAreaRefinementSteps = 0);
+
+/// Untangling of inverted faces of a planar map: every free vertex of a
+/// non-positive face moves to the point of the unit disk that maximises its
+/// lowest distance to the opposite edges of its faces, i.e. into the kernel
+/// of its 1-ring when that kernel is not empty. The optimum of this
+/// 3-variable linear programme lies where three of the distance constraints
+/// are equal, so all triples are tried (valence 20: ~1000 3x3 solves).
+/// Gauss-Seidel sweeps; when a sweep removes nothing, the moving region grows
+/// by one ring, because a cluster of tangled faces may need its neighbours to
+/// make room. A vertex whose kernel is not empty ends inside it; vertices
+/// stay in the closed unit disk; a result with more non-positive faces than
+/// the input is discarded (UV unchanged).
+///   F  #F by 3 counter-clockwise faces
+///   fixed  #V flags of vertices that must not move (e.g. the boundary loops)
+///   maximumSweeps  sweeps at most
+///   UV  #V by 2 map, changed in place
+/// Returns the number of faces still with non-positive signed area.
+int UntangleInvertedFaces(
+  const Eigen::MatrixXi& F, const std::vector<bool>& fixed, int maximumSweeps, Eigen::MatrixXd& UV);
 
 /// Per-face area ratio (2-D area / total 2-D area) / (3-D area / total 3-D area)
 /// and its statistics, as reported in AreaPreservingResult (the arithmetic is

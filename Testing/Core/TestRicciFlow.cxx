@@ -130,19 +130,6 @@ TriangleMesh PlanarDelaunay(const TriangleMesh& mesh)
   return out;
 }
 
-TriangleMesh TransformedCopy(const TriangleMesh& mesh, double scale)
-{
-  TriangleMesh out = mesh;
-  const Eigen::Matrix3d R =
-    (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, -0.5).normalized())).toRotationMatrix();
-  const Eigen::RowVector3d t(12.0, -3.5, 40.0);
-  for (Eigen::Index i = 0; i < out.V.rows(); ++i)
-  {
-    out.V.row(i) = scale * (R * mesh.V.row(i).transpose()).transpose() + t;
-  }
-  return out;
-}
-
 } // namespace
 
 // An open cylinder of radius R and height H is conformally the annulus
@@ -222,7 +209,7 @@ TEST(RicciFlow, InvariantUnderRigidMotionAndScaling)
   parameters.Around = 32;
   parameters.Along = 60;
   const TriangleMesh mesh = MakeColonTube(parameters);
-  const TriangleMesh moved = TransformedCopy(mesh, 0.01);
+  const TriangleMesh moved = RigidlyMovedAndScaled(mesh, 0.01);
   // Both ends of the tube have about the same length: name the exterior one
   // (the choice of the longest is tested elsewhere).
   RicciFlowOptions options;

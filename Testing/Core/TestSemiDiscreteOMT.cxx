@@ -476,3 +476,51 @@ TEST(AreaPreservingMap, FaceAreaRefinementFixesTheFaceAreas)
     EXPECT_NEAR(refined.UV.row(k).norm(), 1.0, 1e-14);
   }
 }
+
+TEST(AreaPreservingMap, UntanglingTurnsInvertedFacesAndKeepsTheBoundary)
+{
+  // A planar disk whose interior vertices are scrambled: one vertex pushed
+  // across its 1-ring, then a cluster of 12 neighbouring ones shuffled (their
+  // kernels empty until the neighbours make room). The untangling must leave
+  // no non-positive face, move no boundary vertex and keep the map in the disk.
+  const PlanarProblem p = MakePlanarProblem(synthetic::MakeDisk(12), {});
+  const int nv = p.Mesh.NumberOfVertices();
+  std::vector<bool> fixed(static_cast<std::size_t>(nv), false);
+  for (const auto& loop : p.Loops)
+  {
+    for (int k : loop)
+    {
+      fixed[k] = true;
+    }
+  }
+  std::mt19937 generator(7);
+  std::uniform_real_distribution<double> jitter(-0.25, 0.25);
+  Eigen::MatrixXd UV = p.UV;
+  int scrambled = 0;
+  for (int k = 0; k < nv && scrambled < 13; ++k)
+  {
+    if (!fixed[k] && UV.row(k).norm() < 0.5)
+    {
+      UV(k, 0) += jitter(generator);
+      UV(k, 1) += jitter(generator);
+      ++scrambled;
+    }
+  }
+  const auto nonPositive = [&](const Eigen::MatrixXd& X)
+  { return static_cast<int>((SignedFaceAreas2D(X, p.Mesh.F).array() <= 0.0).count()); };
+  const int before = nonPositive(UV);
+  ASSERT_GT(before, 5) << "the scramble must invert faces for the test to mean anything";
+  const int remaining = UntangleInvertedFaces(p.Mesh.F, fixed, 100, UV);
+  std::cout << "[ figures  ] untangling: " << before << " -> " << remaining
+            << " non-positive faces\n";
+  EXPECT_EQ(remaining, 0);
+  EXPECT_EQ(nonPositive(UV), 0);
+  for (int k = 0; k < nv; ++k)
+  {
+    EXPECT_LE(UV.row(k).norm(), 1.0 + 1e-12);
+    if (fixed[k])
+    {
+      EXPECT_EQ(UV.row(k), p.UV.row(k));
+    }
+  }
+}

@@ -4,5 +4,5 @@
 add_executable(OMTParamFuzzMutations FuzzMutations.cxx)
 target_link_libraries(OMTParamFuzzMutations PRIVATE
   OMTParam::Filters OMTParamIO OMTParamTestSupport)
-add_test(NAME Fuzz.Mutations COMMAND OMTParamFuzzMutations --cases 300 --seed 20261213)
+add_test(NAME Fuzz.Mutations COMMAND OMTParamFuzzMutations --cases 300 --seed 20261213 --strict)
 set_tests_properties(Fuzz.Mutations PROPERTIES TIMEOUT 1800)

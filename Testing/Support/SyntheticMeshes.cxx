@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <list>
 #include <map>
@@ -529,6 +530,60 @@ TriangleMesh Translated(const TriangleMesh& mesh, double dx, double dy, double d
   TriangleMesh moved = mesh;
   moved.V.rowwise() += Eigen::RowVector3d(dx, dy, dz);
   return moved;
+}
+
+TriangleMesh RigidlyMovedAndScaled(const TriangleMesh& mesh, double scale)
+{
+  TriangleMesh out = mesh;
+  const Eigen::Matrix3d R =
+    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, -0.5).normalized()).toRotationMatrix();
+  const Eigen::RowVector3d t(12.0, -3.5, 40.0);
+  for (Eigen::Index i = 0; i < out.V.rows(); ++i)
+  {
+    out.V.row(i) = scale * (R * mesh.V.row(i).transpose()).transpose() + t;
+  }
+  return out;
+}
+
+TriangleMesh SplitFacesAtCentroids(const TriangleMesh& mesh, const std::vector<int>& faces)
+{
+  TriangleMesh out = mesh;
+  const Eigen::Index nv = mesh.V.rows(), nf = mesh.F.rows();
+  const Eigen::Index count = static_cast<Eigen::Index>(faces.size());
+  out.V.conservativeResize(nv + count, Eigen::NoChange);
+  out.F.conservativeResize(nf + 2 * count, Eigen::NoChange);
+  for (Eigen::Index k = 0; k < count; ++k)
+  {
+    const int f = faces[k];
+    const int a = mesh.F(f, 0), b = mesh.F(f, 1), c = mesh.F(f, 2);
+    const int centre = static_cast<int>(nv + k);
+    out.V.row(centre) = (mesh.V.row(a) + mesh.V.row(b) + mesh.V.row(c)) / 3.0;
+    out.F.row(f) << a, b, centre;
+    out.F.row(nf + 2 * k) << b, c, centre;
+    out.F.row(nf + 2 * k + 1) << c, a, centre;
+  }
+  return out;
+}
+
+TriangleMesh RemoveFaces(const TriangleMesh& mesh, const std::vector<int>& faces)
+{
+  std::vector<bool> removed(static_cast<std::size_t>(mesh.F.rows()), false);
+  for (int f : faces)
+  {
+    removed[f] = true;
+  }
+  TriangleMesh out;
+  out.V = mesh.V;
+  out.F.resize(
+    mesh.F.rows() - static_cast<Eigen::Index>(std::count(removed.begin(), removed.end(), true)), 3);
+  for (Eigen::Index f = 0, row = 0; f < mesh.F.rows(); ++f)
+  {
+    if (!removed[f])
+    {
+      out.F.row(row++) = mesh.F.row(f);
+    }
+  }
+  return out;
 }
 
 TriangleMesh RemoveUnreferencedVertices(const TriangleMesh& mesh)

@@ -115,6 +115,17 @@ TriangleMesh AppendMeshes(const TriangleMesh& a, const TriangleMesh& b);
 /// A copy of mesh moved by (dx, dy, dz).
 TriangleMesh Translated(const TriangleMesh& mesh, double dx, double dy, double dz);
 
+/// A copy rotated (0.7 rad about (1, 2, -0.5)), scaled by `scale` and moved by
+/// (12, -3.5, 40): a rigid motion with uniform scaling, for invariance tests.
+TriangleMesh RigidlyMovedAndScaled(const TriangleMesh& mesh, double scale);
+
+/// A copy with each listed face split into three at its centroid (the new
+/// vertex has valence 3; each corner gains one edge). New vertices follow the old.
+TriangleMesh SplitFacesAtCentroids(const TriangleMesh& mesh, const std::vector<int>& faces);
+
+/// A copy without the listed faces (vertices kept, face order otherwise kept).
+TriangleMesh RemoveFaces(const TriangleMesh& mesh, const std::vector<int>& faces);
+
 /// A copy without the vertices no face references (faces re-indexed, order kept).
 TriangleMesh RemoveUnreferencedVertices(const TriangleMesh& mesh);
 
