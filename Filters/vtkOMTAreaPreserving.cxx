@@ -191,7 +191,7 @@ int vtkOMTAreaPreserving::RequestData(
     vtkNew<vtkRicciFlowCircleDomain> ricci;
     ricci->SetExteriorBoundary(this->ExteriorBoundary);
     stage1 = vtkSmartPointer<vtkPolyData>::New();
-    if (!ricci->ComputeMap(prepared, stage1, 0.05, 0.5))
+    if (!ricci->ComputeMap(prepared, stage1, 0.05, 0.5, this))
     {
       this->Fail(output, ricci->GetStatus(), ricci->GetStatusMessage());
       return 1;

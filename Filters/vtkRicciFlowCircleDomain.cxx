@@ -26,8 +26,8 @@ vtkRicciFlowCircleDomain::~vtkRicciFlowCircleDomain()
   this->SetConformalFactorArrayName(nullptr);
 }
 
-bool vtkRicciFlowCircleDomain::ComputeMap(
-  vtkParameterizationInput& prepared, vtkPolyData* output, double progressBegin, double progressEnd)
+bool vtkRicciFlowCircleDomain::ComputeMap(vtkParameterizationInput& prepared, vtkPolyData* output,
+  double progressBegin, double progressEnd, vtkAlgorithm* reporter)
 {
   omtparam::RicciFlowOptions options;
   options.Scheme = this->Scheme == VERTEX_SCALING ? omtparam::ConformalScheme::VertexScaling
@@ -36,7 +36,7 @@ bool vtkRicciFlowCircleDomain::ComputeMap(
   options.RoundnessTolerance = this->RoundnessTolerance;
   options.MaximumNewtonIterations = this->MaximumIterations;
   options.ExteriorLoop = 0; // prepared.Loops lists the exterior loop first
-  auto progress = MakeProgressCallback(this, progressBegin, progressEnd);
+  auto progress = MakeProgressCallback(reporter, progressBegin, progressEnd);
   options.Progress = [&progress](double fraction, const char*) { return progress(fraction); };
 
   omtparam::RicciFlowResult result;
@@ -109,7 +109,7 @@ int vtkRicciFlowCircleDomain::RequestData(
     return 1; // the output stays empty
   }
   this->UpdateProgress(0.05);
-  if (this->ComputeMap(prepared, output, 0.05, 1.0))
+  if (this->ComputeMap(prepared, output, 0.05, 1.0, this))
   {
     this->Succeed();
   }

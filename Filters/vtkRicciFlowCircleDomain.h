@@ -93,10 +93,14 @@ protected:
 
   /**
    * Runs the solver on validated input and fills `output` (or fails it).
-   * Used by RequestData and by vtkOMTAreaPreserving when given a raw surface.
+   * Used by RequestData and by vtkOMTAreaPreserving when given a raw surface;
+   * `reporter` is the algorithm whose progress is updated and whose
+   * AbortExecute is polled at every Newton step (this filter, or the
+   * vtkOMTAreaPreserving that runs it, so an abort of the pipeline reaches
+   * stage 1 too).
    */
   bool ComputeMap(vtkParameterizationInput& prepared, vtkPolyData* output, double progressBegin,
-    double progressEnd);
+    double progressEnd, vtkAlgorithm* reporter);
   friend class vtkOMTAreaPreserving;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;

@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -331,3 +332,88 @@ TEST(ParameterizationFilters, PropertiesAreClampedAndPrinted)
   }
 }
 } // namespace
+
+namespace
+{
+/// Sets AbortExecute, as ParaView does, at the n-th progress event of a filter
+/// whose progress has passed a threshold, and counts the events that follow
+/// while work goes on (progress below 1).
+class AbortAtProgress : public vtkCommand
+{
+public:
+  static AbortAtProgress* New() { return new AbortAtProgress; }
+  void Execute(vtkObject* caller, unsigned long, void* callData) override
+  {
+    const double progress = *static_cast<double*>(callData);
+    if (this->Aborted)
+    {
+      // The end-of-execution notifications report 1; anything below is work.
+      this->EventsAfterAbort += progress < 1.0 ? 1 : 0;
+    }
+    else if (progress > this->Threshold && ++this->Events >= this->AbortAt)
+    {
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+      this->Aborted = true;
+      this->ProgressAtAbort = progress;
+    }
+  }
+  double Threshold = 0.0;
+  int AbortAt = 1;
+  int Events = 0;
+  bool Aborted = false;
+  double ProgressAtAbort = -1.0;
+  int EventsAfterAbort = 0;
+};
+
+/// Runs the filter with an abort at the given progress, and checks what
+/// ParaView relies on: the run stops at once (the solvers poll the flag at
+/// every Newton step through the progress callback), the status says
+/// aborted, the output is empty, the input is untouched; then a second run
+/// without abort succeeds, so an abort leaves nothing behind.
+template <typename Filter>
+void ExpectAbortStopsAtOnce(vtkPolyData* input, double threshold)
+{
+  const double before = Checksum(input);
+  vtkNew<Filter> filter;
+  vtkNew<MessageCounter> messages;
+  filter->AddObserver(vtkCommand::ErrorEvent, messages);
+  filter->AddObserver(vtkCommand::WarningEvent, messages);
+  vtkNew<AbortAtProgress> abort;
+  abort->Threshold = threshold;
+  abort->AbortAt = 2;
+  const unsigned long tag = filter->AddObserver(vtkCommand::ProgressEvent, abort);
+  filter->SetInputData(input);
+  filter->Update();
+  ASSERT_TRUE(abort->Aborted) << "the filter reported no progress past " << threshold;
+  std::cout << "[ figures  ] " << filter->GetClassName() << " aborted at progress "
+            << abort->ProgressAtAbort << ", " << abort->EventsAfterAbort
+            << " progress events of work after\n";
+  EXPECT_EQ(abort->EventsAfterAbort, 0);
+  EXPECT_EQ(filter->GetStatus(), vtkParameterizationFilter::StatusAborted)
+    << filter->GetStatusMessage();
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(Checksum(input), before);
+
+  filter->RemoveObserver(tag);
+  filter->SetAbortExecute(0);
+  filter->Modified();
+  filter->Update();
+  EXPECT_EQ(filter->GetStatus(), vtkParameterizationFilter::StatusOk) << filter->GetStatusMessage();
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), input->GetNumberOfPoints());
+}
+} // namespace
+
+TEST(ParameterizationFilters, AbortStopsWithinANewtonStepAndLeavesAnEmptyOutput)
+{
+  syn::ColonTubeParameters tube;
+  tube.Along = 40;
+  tube.Around = 32;
+  tube.Length = 120.0;
+  auto input = omtparam_io::ToPolyData(syn::MakeColonTube(tube));
+  // Stage 1 in its Newton steps; the OMT filter on a raw mesh both in its
+  // stage 1 (first half of its progress) and in the transport (second half).
+  ExpectAbortStopsAtOnce<vtkRicciFlowCircleDomain>(input, 0.0);
+  ExpectAbortStopsAtOnce<vtkOMTAreaPreserving>(input, 0.0);
+  ExpectAbortStopsAtOnce<vtkOMTAreaPreserving>(input, 0.6);
+}
