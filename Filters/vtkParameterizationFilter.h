@@ -15,6 +15,24 @@
  * report a one-line error that names the defect and the remedy and produce an
  * empty output. The input is never modified.
  *
+ * In a distributed pipeline (pvbatch or pvserver under mpiexec: the executive
+ * asks for piece i of n > 1 and the global vtkMultiProcessController has more
+ * than one process) the map is global, so the pieces are gathered on process 0:
+ * points shared by several pieces are merged (by the point GlobalIds array when
+ * every piece has one, otherwise by exact coordinates; cells that several
+ * pieces hold, such as ghost cells, are merged by their points), the subclass
+ * solves once on the whole surface, and every process gets back its own points
+ * and cells with the arrays and field data of that global solution. Merged
+ * points and cells are ordered by their GlobalIds when present, so that the
+ * solve sees the surface of a serial run, point for point. Without GlobalIds
+ * the merged points come in process order; the map is then that of a serial
+ * run on the same surface up to what depends on point order (the rotation
+ * that puts the exterior loop's lowest-numbered point on the positive x axis,
+ * the numbering of the inner loops). On failure every process records the
+ * same status and message, reports the error and produces an empty output.
+ * Serial use (one piece, or no controller with several processes) is
+ * unchanged.
+ *
  * @sa vtkRicciFlowCircleDomain vtkOMTAreaPreserving
  */
 #ifndef vtkParameterizationFilter_h
@@ -25,6 +43,7 @@
 
 #include <string> // for std::string
 
+class vtkMultiProcessController;
 struct vtkParameterizationInput;
 
 class OMTPARAMFILTERS_EXPORT vtkParameterizationFilter : public vtkPolyDataAlgorithm
@@ -32,6 +51,14 @@ class OMTPARAMFILTERS_EXPORT vtkParameterizationFilter : public vtkPolyDataAlgor
 public:
   vtkTypeMacro(vtkParameterizationFilter, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Runs RequestData on the gathered surface when the request is for one of
+   * several pieces in a multi-process run (see the class description);
+   * otherwise as vtkPolyDataAlgorithm.
+   */
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
 
   /**
    * Outcome of the last execution, mirroring the core's status codes.
@@ -162,6 +189,15 @@ protected:
   void CopyInputToOutput(const vtkParameterizationInput& prepared, vtkPolyData* output);
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  /**
+   * The distributed execution: gathers the pieces of all processes of
+   * `controller` on process 0, runs RequestData there on the merged surface and
+   * hands every process its own part of the result. Collective: every process
+   * of `controller` must call it.
+   */
+  int RequestDistributedData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector, vtkMultiProcessController* controller);
 
   bool OutputFlattened = false;
   int ExteriorBoundary = -1;

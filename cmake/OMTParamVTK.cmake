@@ -10,11 +10,11 @@ endif()
 # ParaView bundles its VTK; this finds that one when ParaView was found first.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersGeometry
-  IOXML IOLegacy IOPLY IOGeometry
+  IOXML IOLegacy IOPLY IOGeometry ParallelCore
   OPTIONAL_COMPONENTS
   Python WrappingPythonCore RenderingCore RenderingOpenGL2 RenderingFreeType
   RenderingAnnotation RenderingContext2D RenderingContextOpenGL2
-  InteractionStyle IOImage ChartsCore ViewsContext2D)
+  InteractionStyle IOImage ChartsCore ViewsContext2D TestingRendering)
 message(STATUS "OMTParam: VTK ${VTK_VERSION}${ParaView_VERSION_STRING}")
 
 # RPATHs so that the plugin, the Python module and the CLI find libOMTParamFilters

@@ -17,6 +17,17 @@ usage: pvpython batch.py --plugin BUILD/lib/paraview-plugins/OMTParam/OMTParam.s
            INPUT_DIR OUTPUT_DIR [--pattern '*.vtp'] [--csv statistics.csv]
 The plugin path can also come from the OMTPARAM_PLUGIN environment variable.
 Exit code 0 when every mesh was mapped, 1 when at least one failed.
+
+Under MPI the meshes are spread over the ranks:
+
+    mpiexec -n 4 pvbatch --symmetric batch.py --plugin .../OMTParam.so IN OUT
+
+Rank r maps meshes r, r + n, r + 2n, ... (in name order) on its own, each
+mesh whole on one rank; every rank writes its rows to a partial CSV in
+OUTPUT_DIR (which must be shared by the ranks) and rank 0 merges them, in
+name order, into the CSV. The "rank" column says which rank mapped a mesh.
+(Without --symmetric only rank 0 runs this script; every mesh then goes through
+the distributed pipeline and the filters' gather, and rank 0 writes it.)
 """
 import argparse
 import csv
@@ -37,7 +48,26 @@ STATISTICS = [
     "AreaRatioMean", "AreaRatioStd", "AreaRatioMax", "AreaRatioWithin10Percent",
     "InvertedFaces",
 ]
-COLUMNS = ["mesh", "points", "cells", "status", "message", "seconds"] + STATISTICS
+COLUMNS = ["mesh", "rank", "points", "cells", "status", "message", "seconds"] + STATISTICS
+
+
+def mpi_layout():
+    """(rank, number of ranks) of a symmetric pvbatch run under mpiexec, else (0, 1)."""
+    from paraview import servermanager
+
+    process_module = servermanager.vtkProcessModule.GetProcessModule()
+    if process_module.GetSymmetricMPIMode() and process_module.GetNumberOfLocalPartitions() > 1:
+        return process_module.GetPartitionId(), process_module.GetNumberOfLocalPartitions()
+    return 0, 1
+
+
+def field_value(array):
+    """The first value of a VTK field array as a CSV cell ('' when there is none)."""
+    if array is None or array.GetNumberOfTuples() < 1:
+        return ""
+    if array.IsA("vtkStringArray"):
+        return array.GetValue(0)
+    return f"{array.GetTuple1(0):.10g}"
 
 
 def status_of(proxy):
@@ -46,7 +76,50 @@ def status_of(proxy):
             proxy.GetProperty("StatusMessageInfo").GetData())
 
 
-def parameterize(path, output_dir):
+def save(proxy, path):
+    """Writes the output of `proxy` as one .vtp file.
+
+    On a distributed pipeline (pvbatch under mpiexec without --symmetric)
+    ParaView has no single-file .vtp writer: the pieces are fetched to this
+    process and written here.
+    """
+    from paraview import servermanager
+
+    if servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions() == 1:
+        SaveData(path, proxy=proxy)
+        return
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+    writer = vtkXMLPolyDataWriter()
+    writer.SetInputData(servermanager.Fetch(proxy))
+    writer.SetFileName(path)
+    writer.Write()
+
+
+def parameterize_alone(area):
+    """Runs the pipeline of `area` in this process only, on the whole mesh.
+
+    Under symmetric MPI every proxy update is collective (each rank gets one
+    piece); a rank mapping its own meshes updates the VTK objects itself, for
+    piece 0 of 1, and writes the result with a plain VTK writer.
+    """
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+    algorithm = area.GetClientSideObject()
+    algorithm.UpdatePiece(0, 1, 0)
+    area.UpdatePropertyInformation()
+    output = algorithm.GetOutputDataObject(0)
+    row = {"points": output.GetNumberOfPoints(), "cells": output.GetNumberOfCells()}
+    for statistic in STATISTICS:
+        value = field_value(output.GetFieldData().GetAbstractArray(statistic))
+        if value != "":
+            row[statistic] = value
+    writer = vtkXMLPolyDataWriter()
+    writer.SetInputData(output)
+    return row, writer
+
+
+def parameterize(path, output_dir, alone=False):
     """Maps one mesh; returns its CSV row."""
     name = os.path.splitext(os.path.basename(path))[0]
     row = {"mesh": os.path.basename(path)}
@@ -58,6 +131,15 @@ def parameterize(path, output_dir):
     conformal = RicciFlowCircleDomain(Input=reader)  # noqa: F821 (made by LoadPlugin)
     area = OMTAreaPreserving(Input=conformal)  # noqa: F821
     try:
+        if alone:
+            values, writer = parameterize_alone(area)
+            status, message = status_of(area)
+            row.update(values, status=status, message=message,
+                       seconds=f"{time.time() - start:.3f}")
+            if status == 0:
+                writer.SetFileName(os.path.join(output_dir, name + "_omt.vtp"))
+                writer.Write()
+            return row
         area.UpdatePipeline()
         status, message = status_of(area)
         row.update(status=status, message=message, seconds=f"{time.time() - start:.3f}")
@@ -73,7 +155,7 @@ def parameterize(path, output_dir):
             else:
                 row[statistic] = f"{array.GetRange(0)[0]:.10g}"
         if status == 0:
-            SaveData(os.path.join(output_dir, name + "_omt.vtp"), proxy=area)
+            save(area, os.path.join(output_dir, name + "_omt.vtp"))
     finally:
         for proxy in (area, conformal, reader):
             Delete(proxy)
@@ -95,23 +177,61 @@ def main():
     meshes = sorted(glob.glob(os.path.join(arguments.input_dir, arguments.pattern)))
     if not meshes:
         sys.exit(f"no {arguments.pattern} in {arguments.input_dir}")
+    rank, ranks = mpi_layout()
     os.makedirs(arguments.output_dir, exist_ok=True)
     csv_path = os.path.join(arguments.output_dir, arguments.csv)
+    # With several ranks each writes its rows to its own partial table first.
+    table_path = csv_path if ranks == 1 else f"{csv_path}.rank{rank}"
     failed = 0
-    with open(csv_path, "w", newline="") as table:
+    with open(table_path, "w", newline="") as table:
         writer = csv.DictWriter(table, fieldnames=COLUMNS)
         writer.writeheader()
-        for path in meshes:
-            row = parameterize(path, arguments.output_dir)
+        for path in meshes[rank::ranks]:
+            row = parameterize(path, arguments.output_dir, alone=ranks > 1)
+            row["rank"] = rank
             writer.writerow(row)
             table.flush()
             failed += row.get("status") != 0
             print(f"{row['mesh']}: status {row.get('status')} {row.get('message', '')} "
-                  f"({row.get('seconds', '?')} s, area ratio std {row.get('AreaRatioStd', '-')})",
-                  flush=True)
-    print(f"{len(meshes) - failed} of {len(meshes)} meshes mapped; wrote {csv_path}")
+                  f"({row.get('seconds', '?')} s, area ratio std {row.get('AreaRatioStd', '-')}"
+                  + (f", rank {rank})" if ranks > 1 else ")"), flush=True)
+    if ranks > 1:
+        failed = merge_tables(csv_path, rank, ranks, failed)
+    if rank == 0:
+        print(f"{len(meshes) - failed} of {len(meshes)} meshes mapped; wrote {csv_path}")
     return 1 if failed else 0
 
 
+def merge_tables(csv_path, rank, ranks, failed):
+    """Rank 0 merges the ranks' partial tables into `csv_path`, in mesh order;
+    returns the number of failed meshes on all ranks (on every rank)."""
+    from vtkmodules.vtkCommonCore import vtkIntArray
+    from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
+
+    controller = vtkMultiProcessController.GetGlobalController()
+    controller.Barrier()  # every partial table is complete
+    if rank == 0:
+        rows = []
+        for other in range(ranks):
+            part = f"{csv_path}.rank{other}"
+            with open(part, newline="") as table:
+                rows.extend(csv.DictReader(table))
+            os.remove(part)
+        rows.sort(key=lambda row: row["mesh"])
+        with open(csv_path, "w", newline="") as table:
+            writer = csv.DictWriter(table, fieldnames=COLUMNS)
+            writer.writeheader()
+            writer.writerows(rows)
+    send, total = vtkIntArray(), vtkIntArray()
+    send.InsertNextValue(failed)
+    total.SetNumberOfValues(1)
+    controller.AllReduce(send, total, vtkCommunicator.SUM_OP)
+    return total.GetValue(0)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    code = main()
+    # Under mpiexec a plain sys.exit(0) skips MPI_Finalize and mpiexec
+    # reports a failure: leave normally on success.
+    if code:
+        sys.exit(code)

@@ -120,6 +120,78 @@ if(OMTPARAM_USE_PARAVIEW AND NOT OMTPARAM_SANITIZE AND OMTPARAM_PVPYTHON
   set_tests_properties(${omtparam_image_tests} ParaView.Image.PerturbedMapFails PROPERTIES
     ENVIRONMENT "${omtparam_pv_environment}" TIMEOUT 300)
 
+  # Show() colours the filters' output by AreaDistortion (its active cell scalars).
+  add_test(NAME ParaView.DefaultColoring
+    COMMAND "${OMTPARAM_SYSTEM_PYTHON}" "${omtparam_pv_tests}/RunRendering.py" --
+      "${OMTPARAM_PVPYTHON}" --force-offscreen-rendering
+      "${omtparam_pv_tests}/TestDefaultColoring.py" "${OMTPARAM_PLUGIN_BUILD_DIR}/OMTParam.so"
+      "${OMTPARAM_DATA_BUILD_DIR}/circle_domain_3holes.vtp")
+  set_tests_properties(ParaView.DefaultColoring PROPERTIES
+    ENVIRONMENT "${omtparam_pv_environment}" TIMEOUT 180)
+
+  # Client-server: pvserver on a free localhost port, pvpython connects, loads
+  # the plugin on the server, runs both filters there and checks the fetched
+  # result; the driver always stops the server.
+  find_program(OMTPARAM_PVSERVER NAMES pvserver)
+  if(OMTPARAM_PVSERVER)
+    set(omtparam_client_server_command
+      "${OMTPARAM_SYSTEM_PYTHON}" "${omtparam_pv_tests}/TestClientServer.py"
+      "${OMTPARAM_PVSERVER}" "${OMTPARAM_PVPYTHON}" "${OMTPARAM_PLUGIN_BUILD_DIR}/OMTParam.so"
+      "${OMTPARAM_DATA_BUILD_DIR}/colon_tube.vtp")
+    add_test(NAME ParaView.ClientServer COMMAND ${omtparam_client_server_command})
+    set_tests_properties(ParaView.ClientServer PROPERTIES
+      ENVIRONMENT "${omtparam_pv_environment}" TIMEOUT 180)
+  endif()
+
+  # MPI: a surface split over two pvbatch ranks is gathered for the global
+  # solve and handed back (merged by coordinates, by GlobalIds, and with the
+  # cells on the cut held by both ranks), a rejected
+  # mesh fails on every rank, and the batch example spreads a folder of meshes
+  # over the ranks (--symmetric) or runs every mesh through the distributed
+  # pipeline. Needs mpiexec (Debian: openmpi-bin) and an MPI pvbatch.
+  find_program(OMTPARAM_PVBATCH NAMES pvbatch)
+  find_program(OMTPARAM_MPIEXEC NAMES mpiexec)
+  if(OMTPARAM_PVBATCH AND OMTPARAM_MPIEXEC)
+    set(omtparam_mpi_command "${OMTPARAM_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2
+      "${OMTPARAM_PVBATCH}" --symmetric --force-offscreen-rendering)
+    add_test(NAME ParaView.MPI.Gather
+      COMMAND ${omtparam_mpi_command} "${omtparam_pv_tests}/TestMPIGather.py"
+        "${OMTPARAM_PLUGIN_BUILD_DIR}/OMTParam.so" "${OMTPARAM_DATA_BUILD_DIR}/colon_tube.vtp"
+        --bad "${OMTPARAM_DATA_BUILD_DIR}/bad_torus.vtp")
+    add_test(NAME ParaView.MPI.GatherGlobalIds
+      COMMAND ${omtparam_mpi_command} "${omtparam_pv_tests}/TestMPIGather.py"
+        "${OMTPARAM_PLUGIN_BUILD_DIR}/OMTParam.so"
+        "${OMTPARAM_DATA_BUILD_DIR}/circle_domain_3holes.vtp" --global-ids)
+    add_test(NAME ParaView.MPI.GatherSharedCells
+      COMMAND ${omtparam_mpi_command} "${omtparam_pv_tests}/TestMPIGather.py"
+        "${OMTPARAM_PLUGIN_BUILD_DIR}/OMTParam.so"
+        "${OMTPARAM_DATA_BUILD_DIR}/circle_domain_3holes.vtp" --shared-cells --global-ids)
+    add_test(NAME Examples.BatchMPI
+      COMMAND "${OMTPARAM_SYSTEM_PYTHON}" "${omtparam_pv_tests}/TestExamples.py" batch_mpi
+        "${OMTPARAM_PVBATCH}" "${OMTPARAM_PLUGIN_BUILD_DIR}/OMTParam.so"
+        "${OMTPARAM_DATA_BUILD_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/examples-batch-mpi"
+        "${OMTPARAM_MPIEXEC}")
+    add_test(NAME Examples.BatchMPISplit
+      COMMAND "${OMTPARAM_SYSTEM_PYTHON}" "${omtparam_pv_tests}/TestExamples.py" batch_mpi_split
+        "${OMTPARAM_PVBATCH}" "${OMTPARAM_PLUGIN_BUILD_DIR}/OMTParam.so"
+        "${OMTPARAM_DATA_BUILD_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/examples-batch-mpi-split"
+        "${OMTPARAM_MPIEXEC}")
+    set(omtparam_mpi_tests "")
+    # pvserver on two ranks: the client's result goes through the gather.
+    if(OMTPARAM_PVSERVER)
+      add_test(NAME ParaView.MPI.ClientServer
+        COMMAND ${omtparam_client_server_command} --mpiexec "${OMTPARAM_MPIEXEC}")
+      list(APPEND omtparam_mpi_tests ParaView.MPI.ClientServer)
+    endif()
+    set_tests_properties(ParaView.MPI.Gather ParaView.MPI.GatherGlobalIds
+      ParaView.MPI.GatherSharedCells Examples.BatchMPI Examples.BatchMPISplit
+      ${omtparam_mpi_tests}
+      PROPERTIES ENVIRONMENT "${omtparam_pv_environment}" TIMEOUT 180 PROCESSORS 2)
+  else()
+    message(STATUS "OMTParam: no mpiexec or pvbatch, the MPI tests are not added "
+      "(Debian: openmpi-bin)")
+  endif()
+
   # The real GUI: plugin through PV_PLUGIN_PATH, a script applies both filters
   # and saves a screenshot, which is checked.
   find_program(OMTPARAM_PARAVIEW NAMES paraview)
@@ -131,4 +203,12 @@ if(OMTPARAM_USE_PARAVIEW AND NOT OMTPARAM_SANITIZE AND OMTPARAM_PVPYTHON
     set_tests_properties(ParaView.GUISmoke PROPERTIES
       ENVIRONMENT "${omtparam_pv_environment}" TIMEOUT 600)
   endif()
+endif()
+
+# C++ regression images of the textured map (vtk_add_test_cxx; Cxx/CMakeLists.txt).
+if(NOT OMTPARAM_SANITIZE AND TARGET VTK::TestingRendering AND TARGET VTK::RenderingOpenGL2
+   AND TARGET VTK::InteractionStyle AND TARGET VTK::IOImage)
+  add_subdirectory(Cxx)
+else()
+  message(STATUS "OMTParam: no VTK::TestingRendering, the C++ image tests are not added")
 endif()

@@ -4,12 +4,21 @@
 usage: python3 TestExamples.py one_mesh PVPYTHON PLUGIN.so MESH WORK_DIR
        python3 TestExamples.py batch    PVPYTHON PLUGIN.so DATA_DIR WORK_DIR
        python3 TestExamples.py gui      PARAVIEW PLUGIN.so MESH WORK_DIR
+       python3 TestExamples.py batch_mpi PVBATCH PLUGIN.so DATA_DIR WORK_DIR MPIEXEC
+       python3 TestExamples.py batch_mpi_split PVBATCH PLUGIN.so DATA_DIR WORK_DIR MPIEXEC
 
 one_mesh: Documentation/examples/one_mesh.py writes the mapped .vtp and two
   screenshots of the right size that are not blank.
 batch: Documentation/examples/batch.py over a folder with the five generated
   meshes writes five _omt.vtp files and a CSV with one row per mesh, status 0,
   and the statistics columns filled (OMTIterations, AreaRatioStd, ...).
+batch_mpi: the same batch under `MPIEXEC -n 2 PVBATCH --symmetric`: the same
+  files and rows, and the meshes spread over the ranks (mesh k mapped by rank
+  k mod 2, as the CSV's rank column says).
+batch_mpi_split: the same batch under `MPIEXEC -n 2 PVBATCH` (not symmetric):
+  rank 0 runs the script and every mesh goes through the distributed pipeline
+  (the reader gives rank 0 the file, rank 1 an empty piece) and the filters'
+  gather; the same files and rows (all by rank 0).
 gui: the real `paraview` executable, with the plugin found through
   PV_PLUGIN_PATH, runs Filters/Testing/Python/ParaViewGUIScript.py, which
   applies both filters and saves a screenshot; the screenshot is checked.
@@ -87,16 +96,22 @@ def test_one_mesh(pvpython, plugin, mesh, work):
     check_image(prefix + "_disk.png", (300, 300), 0.50)
 
 
-def test_batch(pvpython, plugin, data_dir, work):
+def test_batch(pvpython, plugin, data_dir, work, mpiexec=None, symmetric=True):
     input_dir = os.path.join(work, "meshes")
     output_dir = os.path.join(work, "mapped")
+    shutil.rmtree(output_dir, ignore_errors=True)
     os.makedirs(input_dir, exist_ok=True)
     for name in BATCH_MESHES:
         shutil.copyfile(os.path.join(data_dir, name + ".vtp"), os.path.join(input_dir, name + ".vtp"))
-    completed = subprocess.run([pvpython, "--force-offscreen-rendering",
-                                os.path.join(EXAMPLES, "batch.py"), "--plugin", plugin,
-                                input_dir, output_dir], timeout=300)
+    launcher = [pvpython, "--force-offscreen-rendering"]
+    if mpiexec:
+        launcher = [mpiexec, "--allow-run-as-root", "--oversubscribe", "-n", "2", pvpython,
+                    "--force-offscreen-rendering"] + (["--symmetric"] if symmetric else [])
+    completed = subprocess.run(launcher + [os.path.join(EXAMPLES, "batch.py"), "--plugin", plugin,
+                                           input_dir, output_dir], timeout=300)
     check(completed.returncode == 0, f"batch.py exit code {completed.returncode}")
+    check(not any(name.startswith("statistics.csv.rank") for name in os.listdir(output_dir)),
+          "no partial table left")
     table = os.path.join(output_dir, "statistics.csv")
     check(os.path.isfile(table), "statistics.csv written")
     if not os.path.isfile(table):
@@ -109,6 +124,9 @@ def test_batch(pvpython, plugin, data_dir, work):
           f"one CSV row per mesh, in order: {[row['mesh'] for row in rows]}")
     for column in ["mesh", "points", "cells", "status", "message", "seconds"] + REQUIRED_STATISTICS:
         check(column in columns, f"CSV column {column}")
+    expected_ranks = [str(k % 2 if mpiexec and symmetric else 0) for k in range(len(BATCH_MESHES))]
+    check([row.get("rank") for row in rows] == expected_ranks,
+          f"meshes mapped by ranks {[row.get('rank') for row in rows]} (expected {expected_ranks})")
     for row in rows:
         name = row["mesh"][:-4]
         check(row["status"] == "0", f"{name}: status {row['status']} {row['message']}")
@@ -143,8 +161,12 @@ def test_gui(paraview, plugin, mesh, work):
 def main():
     mode, program, plugin, data, work = sys.argv[1:6]
     os.makedirs(work, exist_ok=True)
-    {"one_mesh": test_one_mesh, "batch": test_batch, "gui": test_gui}[mode](
-        program, plugin, data, work)
+    if mode in ("batch_mpi", "batch_mpi_split"):
+        test_batch(program, plugin, data, work, mpiexec=sys.argv[6],
+                   symmetric=mode == "batch_mpi")
+    else:
+        {"one_mesh": test_one_mesh, "batch": test_batch, "gui": test_gui}[mode](
+            program, plugin, data, work)
     print(f"{len(failures)} failed")
     return 1 if failures else 0
 
