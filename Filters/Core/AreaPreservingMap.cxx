@@ -190,18 +190,21 @@ int CountOutsideDisk(const Eigen::MatrixXd& UV)
 
 /// Face-area refinement (see the .cxx header comment): Levenberg-Marquardt on
 /// the relative face-area residuals r_f = (A_f(x) - T_f) / T_f, starting from
-/// the OMT placement. Exterior-loop vertices slide along the unit circle (a
-/// stiff penalty on the radial component, then an exact projection); all other
-/// vertices, inner-loop ones included, move freely. A step is accepted only if
+/// the OMT placement. Exterior-loop vertices stay fixed, or, with
+/// slideExteriorLoop, slide along the unit circle (one tangential unknown
+/// each, a limited step, then an exact projection); all other vertices,
+/// inner-loop ones included, move freely. A step is accepted only if
 /// it lowers sum r_f^2 and leaves no more non-positive faces than before, so an
 /// embedding stays an embedding and inverted faces can only be removed.
 ///   F  #F by 3, targets  #F positive target areas
 ///   exteriorLoop  vertices on the unit circle
+///   slideExteriorLoop  whether they may move along it
 ///   maximumSteps  accepted steps at most
 ///   UV  #V by 2, refined in place
 ///   returns the number of accepted steps
 int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
-  const std::vector<int>& exteriorLoop, int maximumSteps, Eigen::MatrixXd& UV)
+  const std::vector<int>& exteriorLoop, bool slideExteriorLoop, int maximumSteps,
+  Eigen::MatrixXd& UV)
 {
   const int nv = static_cast<int>(UV.rows());
   const Eigen::Index m = F.rows();
@@ -216,6 +219,24 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   double current = energy(UV, &nonPositive);
   // A step may not move a vertex out of the disk either.
   int outside = CountOutsideDisk(UV);
+  // Unknowns: two per free vertex, one per exterior-loop vertex (its motion
+  // along the tangent of the unit circle, then projected back). A stiff
+  // radial penalty instead would put entries ~1e6 times the largest Hessian
+  // entry into the matrix, and the tangential pivot, a difference of such
+  // numbers, lost its precision: measured on colon_caecum, an exterior ear
+  // face (three vertices on the circle, 94x its area) did not move in 10 steps.
+  std::vector<int> column(static_cast<std::size_t>(nv), -1);
+  std::vector<bool> onCircle(static_cast<std::size_t>(nv), false);
+  for (int k : exteriorLoop)
+  {
+    onCircle[k] = true;
+  }
+  int unknowns = 0;
+  for (int k = 0; k < nv; ++k)
+  {
+    column[k] = unknowns;
+    unknowns += onCircle[k] ? (slideExteriorLoop ? 1 : 0) : 2;
+  }
   double lambda = 1e-3;
   int accepted = 0;
   std::vector<Eigen::Triplet<double>> triplets;
@@ -223,28 +244,49 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   {
     // Gauss-Newton system J^T J dx = -J^T r, lower triangle.
     const Eigen::VectorXd areas = SignedFaceAreas2D(UV, F);
+    Eigen::MatrixXd tangent = Eigen::MatrixXd::Zero(nv, 2);
+    for (int k : exteriorLoop)
+    {
+      tangent.row(k) << -UV(k, 1), UV(k, 0);
+      tangent.row(k).normalize();
+    }
     triplets.clear();
-    triplets.reserve(static_cast<std::size_t>(m) * 21 + 4 * static_cast<std::size_t>(nv));
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * nv);
-    Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(2 * nv);
+    triplets.reserve(static_cast<std::size_t>(m) * 21 + static_cast<std::size_t>(unknowns));
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
+    Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(unknowns);
     for (Eigen::Index f = 0; f < m; ++f)
     {
       const double residual = (areas(f) - targets(f)) / targets(f);
       double g[6];
       int index[6];
+      int count = 0;
       for (int c = 0; c < 3; ++c)
       {
-        const int next = F(f, (c + 1) % 3), previous = F(f, (c + 2) % 3);
-        g[2 * c] = 0.5 * (UV(next, 1) - UV(previous, 1)) / targets(f);
-        g[2 * c + 1] = 0.5 * (UV(previous, 0) - UV(next, 0)) / targets(f);
-        index[2 * c] = 2 * F(f, c);
-        index[2 * c + 1] = 2 * F(f, c) + 1;
+        const int v = F(f, c), next = F(f, (c + 1) % 3), previous = F(f, (c + 2) % 3);
+        const double gx = 0.5 * (UV(next, 1) - UV(previous, 1)) / targets(f);
+        const double gy = 0.5 * (UV(previous, 0) - UV(next, 0)) / targets(f);
+        if (onCircle[v] && !slideExteriorLoop)
+        {
+          continue;
+        }
+        if (onCircle[v])
+        {
+          g[count] = gx * tangent(v, 0) + gy * tangent(v, 1);
+          index[count++] = column[v];
+        }
+        else
+        {
+          g[count] = gx;
+          index[count++] = column[v];
+          g[count] = gy;
+          index[count++] = column[v] + 1;
+        }
       }
-      for (int a = 0; a < 6; ++a)
+      for (int a = 0; a < count; ++a)
       {
         rhs(index[a]) -= g[a] * residual;
         diagonal(index[a]) += g[a] * g[a];
-        for (int b = 0; b < 6; ++b)
+        for (int b = 0; b < count; ++b)
         {
           if (index[a] > index[b])
           {
@@ -254,24 +296,28 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
       }
     }
     const double scale = diagonal.maxCoeff();
-    for (int k : exteriorLoop)
+    // A circle vertex moves at most a quarter of the way to its nearer loop
+    // neighbour per step: unlimited, the first Gauss-Newton steps slid the
+    // exterior loop far and the refinement ended in a worse state (measured
+    // std 0.030 -> 0.143 on brain_fsaverage5; with the limit 0.029).
+    Eigen::VectorXd gaps = Eigen::VectorXd::Zero(nv);
+    for (std::size_t i = 0; i < exteriorLoop.size(); ++i)
     {
-      const Eigen::Vector2d n = UV.row(k).transpose().normalized();
-      const double stiffness = 1e6 * scale;
-      diagonal(2 * k) += stiffness * n.x() * n.x();
-      diagonal(2 * k + 1) += stiffness * n.y() * n.y();
-      triplets.emplace_back(2 * k + 1, 2 * k, stiffness * n.x() * n.y());
+      const int k = exteriorLoop[i];
+      const int before = exteriorLoop[(i + exteriorLoop.size() - 1) % exteriorLoop.size()];
+      const int after = exteriorLoop[(i + 1) % exteriorLoop.size()];
+      gaps(k) = std::min((UV.row(k) - UV.row(before)).norm(), (UV.row(k) - UV.row(after)).norm());
     }
     const std::size_t offDiagonal = triplets.size();
     bool improved = false;
     for (int attempt = 0; attempt < 12 && !improved; ++attempt)
     {
       triplets.resize(offDiagonal);
-      for (int i = 0; i < 2 * nv; ++i)
+      for (int i = 0; i < unknowns; ++i)
       {
         triplets.emplace_back(i, i, (1.0 + lambda) * diagonal(i) + 1e-12 * scale);
       }
-      Eigen::SparseMatrix<double> H(2 * nv, 2 * nv);
+      Eigen::SparseMatrix<double> H(unknowns, unknowns);
       H.setFromTriplets(triplets.begin(), triplets.end());
       if (!solver.Factorize(H).Ok())
       {
@@ -282,12 +328,21 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
       Eigen::MatrixXd trial = UV;
       for (int k = 0; k < nv; ++k)
       {
-        trial(k, 0) += dx(2 * k);
-        trial(k, 1) += dx(2 * k + 1);
-      }
-      for (int k : exteriorLoop)
-      {
-        trial.row(k) /= trial.row(k).norm();
+        if (onCircle[k] && !slideExteriorLoop)
+        {
+          continue;
+        }
+        if (onCircle[k])
+        {
+          const double limit = 0.25 * gaps(k);
+          trial.row(k) += std::clamp(dx(column[k]), -limit, limit) * tangent.row(k);
+          trial.row(k) /= trial.row(k).norm();
+        }
+        else
+        {
+          trial(k, 0) += dx(column[k]);
+          trial(k, 1) += dx(column[k] + 1);
+        }
       }
       int trialNonPositive = 0;
       const double trialEnergy = energy(trial, &trialNonPositive);
@@ -795,16 +850,23 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
       }
     }
     faceTargets *= SignedFaceAreas2D(uv, mesh3d.F).sum() / faceTargets.sum();
-    int steps =
-      RefineFaceAreas(mesh3d.F, faceTargets, loops[exteriorLoop], faceAreaRefinementSteps, uv);
+    const std::vector<int>& circle = loops[exteriorLoop];
+    int steps = RefineFaceAreas(mesh3d.F, faceTargets, circle, false, faceAreaRefinementSteps, uv);
     if ((SignedFaceAreas2D(uv, mesh3d.F).array() <= 0.0).any())
     {
       // Faces the refinement could not turn: untangle them, then let the
       // refinement restore the areas around them (it cannot invert a face).
       UntangleInvertedFaces(mesh3d.F, onBoundary, 100, uv);
-      steps +=
-        RefineFaceAreas(mesh3d.F, faceTargets, loops[exteriorLoop], faceAreaRefinementSteps, uv);
+      steps += RefineFaceAreas(mesh3d.F, faceTargets, circle, false, faceAreaRefinementSteps, uv);
     }
+    // Then the same with the exterior loop sliding along the circle: the
+    // OMT sizes a circle vertex's arc by its cell, not by its faces, and an
+    // ear (a face with three vertices on the circle) can shrink no other way.
+    // Sliding from the start instead ended worse on some meshes (the first
+    // steps slide the loop far): measured std with the fixed-then-sliding
+    // passes colon_caecum 0.95 -> 0.0038, colon_splenic 0.042 -> 0.0019,
+    // hand_disk 0.027 -> 0.021, the other meshes equal or lower.
+    steps += RefineFaceAreas(mesh3d.F, faceTargets, circle, true, faceAreaRefinementSteps, uv);
     return steps;
   };
   result->RefinementSteps = refine(result->UV);

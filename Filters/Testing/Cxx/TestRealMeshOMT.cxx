@@ -33,16 +33,13 @@ const std::map<std::string, std::string>& KnownDefects()
   static const std::map<std::string, std::string> defects = {
     { "amoeba_annulus.vtp",
       "the transport converges (36 steps, 1.7e-10) and no face is inverted after the "
-      "untangling, but std 0.090, max 7.2, 94.6 % within 10 %" },
+      "untangling, but std 0.090, max 7.1, 94.6 % within 10 %" },
     { "colon_descending_gca00060.vtp",
       "the transport converges (25 steps, 5.4e-9) but the placement inverts 438 faces: 29 stay "
       "inverted after refinement and untangling, std 0.69, max 49" },
     { "colon_rectosigmoid_gca00060.vtp",
       "the conformal map collapses faces below double precision (tube closed at one end); from "
       "the bijective disk map the OMT line search fails at step 0 (near-coincident sites)" },
-    { "colon_caecum_gca00060.vtp",
-      "a few faces next to an inner-loop ear stay ~90x too large (std ~0.95)" },
-    { "colon_splenic_gca00020.vtp", "std 0.042, just above 0.04 (1k faces, coarse)" },
   };
   return defects;
 }
