@@ -56,12 +56,14 @@ public:
 
   ///@{
   /**
-   * Levenberg-Marquardt steps, at most, that fit every face's 2-D area to its
-   * 3-D share after the transport map has placed the vertices at their cells'
-   * centroids (0 = the paper's plain centroid map). The centroid rule
-   * preserves the area of every vertex's cell but cannot give each face its
-   * own area; a few steps bring the per-face area-ratio std from ~0.1-0.3 to
-   * ~0.01 on real meshes, never creating an inverted face (see
+   * Levenberg-Marquardt steps, at most per pass, that fit every face's 2-D
+   * area to its 3-D share after the transport map has placed the vertices at
+   * their cells' centroids (0 = the paper's plain centroid map). The centroid
+   * rule preserves the area of every vertex's cell but cannot give each face
+   * its own area; one pass with the exterior loop fixed, then one with it
+   * sliding along the circle, bring the per-face area-ratio std from ~0.1-0.3
+   * to 0.001-0.02 on real meshes, never creating an inverted face. Faces the
+   * placement inverts are untangled whatever this value (see
    * Documentation/AlgorithmNotes-OMT.md). Default 10.
    */
   vtkSetClampMacro(FaceAreaRefinementSteps, int, 0, 1000);

@@ -131,6 +131,11 @@
         <IntRangeDomain name="range" min="1" max="100000"/>
         <Documentation>Largest number of Newton steps.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="FaceAreaRefinementSteps" command="SetFaceAreaRefinementSteps"
+                         number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Levenberg-Marquardt steps, at most per pass, that fit every face's 2-D area to its 3-D share after the transport map (0 = the paper's centroid map; inverted faces are untangled either way).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="HoleAreaScale" command="SetHoleAreaScale" number_of_elements="1"
                             default_values="1">
         <DoubleRangeDomain name="range" min="1e-6" max="1e6"/>
