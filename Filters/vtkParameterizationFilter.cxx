@@ -96,14 +96,28 @@ struct MergedSurface
   std::vector<std::vector<vtkIdType>> CellOf;  // [piece][local cell] -> merged cell
 };
 
-// Merged ids renumbered in the order of `order` (a permutation of the ids).
-void Renumber(const std::vector<vtkIdType>& order, std::vector<std::vector<vtkIdType>>* maps)
+// Sorts merged items (each given by a representative piece and local id) by
+// the global id array of their representative, ties keeping the merge order,
+// and renumbers the [piece][local] -> merged maps to match.
+void SortByGlobalIds(std::vector<std::pair<int, vtkIdType>>* items,
+  const std::vector<vtkDataArray*>& globalIds, std::vector<std::vector<vtkIdType>>* maps)
 {
+  std::vector<vtkIdType> order(items->size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+    [&](vtkIdType a, vtkIdType b)
+    {
+      return globalIds[(*items)[a].first]->GetTuple1((*items)[a].second) <
+        globalIds[(*items)[b].first]->GetTuple1((*items)[b].second);
+    });
   std::vector<vtkIdType> newId(order.size());
+  std::vector<std::pair<int, vtkIdType>> sorted(order.size());
   for (size_t k = 0; k < order.size(); ++k)
   {
     newId[order[k]] = static_cast<vtkIdType>(k);
+    sorted[k] = (*items)[order[k]];
   }
+  items->swap(sorted);
   for (auto& map : *maps)
   {
     for (vtkIdType& id : map)
@@ -111,22 +125,6 @@ void Renumber(const std::vector<vtkIdType>& order, std::vector<std::vector<vtkId
       id = newId[id];
     }
   }
-}
-
-// Order of merged items (given by a representative piece and local id) by the
-// global id array of their representative; ties keep the merge order.
-std::vector<vtkIdType> OrderByGlobalIds(
-  const std::vector<std::pair<int, vtkIdType>>& items, const std::vector<vtkDataArray*>& globalIds)
-{
-  std::vector<vtkIdType> order(items.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-    [&](vtkIdType a, vtkIdType b)
-    {
-      return globalIds[items[a].first]->GetTuple1(items[a].second) <
-        globalIds[items[b].first]->GetTuple1(items[b].second);
-    });
-  return order;
 }
 
 MergedSurface MergePieces(const std::vector<vtkSmartPointer<vtkPolyData>>& pieces)
@@ -190,14 +188,7 @@ MergedSurface MergePieces(const std::vector<vtkSmartPointer<vtkPolyData>>& piece
   }
   if (pointIds)
   {
-    const std::vector<vtkIdType> order = OrderByGlobalIds(pointSource, pointGlobalIds);
-    Renumber(order, &merged.PointOf);
-    std::vector<std::pair<int, vtkIdType>> sorted(order.size());
-    for (size_t k = 0; k < order.size(); ++k)
-    {
-      sorted[k] = pointSource[order[k]];
-    }
-    pointSource.swap(sorted);
+    SortByGlobalIds(&pointSource, pointGlobalIds, &merged.PointOf);
   }
 
   // Cells: a triangle that an earlier piece already holds with the same
@@ -233,14 +224,7 @@ MergedSurface MergePieces(const std::vector<vtkSmartPointer<vtkPolyData>>& piece
   }
   if (cellIds)
   {
-    const std::vector<vtkIdType> order = OrderByGlobalIds(cellSource, cellGlobalIds);
-    Renumber(order, &merged.CellOf);
-    std::vector<std::pair<int, vtkIdType>> sorted(order.size());
-    for (size_t k = 0; k < order.size(); ++k)
-    {
-      sorted[k] = cellSource[order[k]];
-    }
-    cellSource.swap(sorted);
+    SortByGlobalIds(&cellSource, cellGlobalIds, &merged.CellOf);
   }
 
   // The surface, with the point and cell arrays that every piece has.
