@@ -301,7 +301,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     // exterior loop far and the refinement ended in a worse state (measured
     // std 0.030 -> 0.143 on brain_fsaverage5; with the limit 0.029).
     Eigen::VectorXd gaps = Eigen::VectorXd::Zero(nv);
-    for (std::size_t i = 0; i < exteriorLoop.size(); ++i)
+    for (std::size_t i = 0; slideExteriorLoop && i < exteriorLoop.size(); ++i)
     {
       const int k = exteriorLoop[i];
       const int before = exteriorLoop[(i + exteriorLoop.size() - 1) % exteriorLoop.size()];
