@@ -60,6 +60,9 @@ options:
   --scheme NAME        conformal scheme of stage 1: circle-packing (the
                        paper's) or vertex-scaling (default: the filter's,
                        see the user guide)
+  --no-harmonic-interior
+                       keep the flow's own interior points instead of the
+                       harmonic map with the circle boundary held (stage 1)
   --curvature-tolerance X
                        stage 1 stops when the largest curvature error (radians)
                        is below X (default 1e-9)
@@ -101,6 +104,7 @@ struct Options
   bool Verbose = false;
   int ExteriorBoundary = -1;
   int Scheme = -1; // -1: the filter's default
+  bool HarmonicInterior = true;
   double CurvatureTolerance = 1e-9;
   double Tolerance = 1e-8;
   double HoleScale = 1.0;
@@ -456,6 +460,10 @@ int ParseArguments(int argc, char* argv[], Options* options, bool* exitNow)
         return ArgumentError("--importance needs an array name");
       }
     }
+    else if (arg == "--no-harmonic-interior")
+    {
+      options->HarmonicInterior = false;
+    }
     else if (arg == "--conformal-only")
     {
       options->ConformalOnly = true;
@@ -554,6 +562,7 @@ int main(int argc, char* argv[])
     conformal->SetScheme(options.Scheme);
   }
   conformal->SetCurvatureTolerance(options.CurvatureTolerance);
+  conformal->SetHarmonicInterior(options.HarmonicInterior);
   vtkNew<vtkOMTAreaPreserving> areaPreserving;
   areaPreserving->SetInputConnection(conformal->GetOutputPort());
   areaPreserving->SetExteriorBoundary(options.ExteriorBoundary);

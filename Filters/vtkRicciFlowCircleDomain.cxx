@@ -35,6 +35,7 @@ bool vtkRicciFlowCircleDomain::ComputeMap(vtkParameterizationInput& prepared, vt
   options.CurvatureTolerance = this->CurvatureTolerance;
   options.RoundnessTolerance = this->RoundnessTolerance;
   options.MaximumNewtonIterations = this->MaximumIterations;
+  options.HarmonicInterior = this->HarmonicInterior != 0;
   options.ExteriorLoop = 0; // prepared.Loops lists the exterior loop first
   auto progress = MakeProgressCallback(reporter, progressBegin, progressEnd);
   options.Progress = [&progress](double fraction, const char*) { return progress(fraction); };
@@ -90,6 +91,7 @@ bool vtkRicciFlowCircleDomain::ComputeMap(vtkParameterizationInput& prepared, vt
   AddFieldValue(output, "RicciFlowEdgeFlips", result.EdgeFlips);
   AddFieldValue(output, "RicciFlowCurvatureError", result.CurvatureError);
   AddFieldValue(output, "RicciFlowRoundness", result.Roundness);
+  AddFieldValue(output, "RicciFlowHarmonicInterior", result.HarmonicInterior ? 1 : 0);
   AddFieldValue(output, "RicciFlowInvertedFaces", result.InvertedFaces);
   AddFieldValue(output, "RicciFlowCollapsedFaces", result.CollapsedFaces);
   AddFieldValue(output, "RicciFlowSeconds", result.Seconds);
@@ -125,6 +127,7 @@ void vtkRicciFlowCircleDomain::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CurvatureTolerance: " << this->CurvatureTolerance << "\n";
   os << indent << "RoundnessTolerance: " << this->RoundnessTolerance << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+  os << indent << "HarmonicInterior: " << (this->HarmonicInterior ? "On" : "Off") << "\n";
   os << indent << "ConformalFactorArrayName: "
      << (this->ConformalFactorArrayName ? this->ConformalFactorArrayName : "(none)") << "\n";
 }

@@ -55,6 +55,12 @@
         <IntRangeDomain name="range" min="1" max="1000000"/>
         <Documentation>Largest number of Newton steps in all.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="HarmonicInterior" command="SetHarmonicInterior"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Replace the interior points by the harmonic (least-squares conformal)
+          map with the boundary held on its circles, where that lowers the angle error.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="OutputFlattened" command="SetOutputFlattened"
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>

@@ -41,7 +41,7 @@ from paraview.simple import Delete, LoadPlugin, OpenDataFile, SaveData
 # Scalar field arrays written by the two filters, in CSV column order.
 STATISTICS = [
     "RicciFlowScheme", "RicciFlowIterations", "RicciFlowOuterIterations", "RicciFlowEdgeFlips",
-    "RicciFlowCurvatureError", "RicciFlowRoundness", "RicciFlowInvertedFaces",
+    "RicciFlowCurvatureError", "RicciFlowRoundness", "RicciFlowHarmonicInterior", "RicciFlowInvertedFaces",
     "RicciFlowCollapsedFaces", "RicciFlowSeconds",
     "OMTIterations", "OMTReferenceIterations", "OMTRefinementSteps", "OMTMaxRelativeAreaError",
     "OMTStartCollapsedFaces", "OMTBiasCorrectionSkipped", "OMTSeconds",

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "RicciFlow.h"
 
+#include "Distortion.h"
 #include "IntrinsicTriangulation.h"
 #include "MeshTopology.h"
 #include "SparseSolver.h"
@@ -1030,6 +1031,70 @@ Eigen::VectorXd AndersonStep(
   return next;
 }
 
+/// Interior of a planar map replaced by the harmonic map of the 3-D mesh
+/// (cotangent weights) with the boundary vertices held in place: for a fixed
+/// boundary this is the least-squares conformal map (Dirichlet energy minus
+/// the image area, which the boundary fixes). It reproduces linear maps
+/// exactly, so a planar input laid out by a similarity stays unchanged.
+///   V  #V by 3, F  #F by 3, boundary  #V flags of the held vertices
+///   X  #V by 2 positions, interior rows replaced on success
+///   returns Ok, or NumericalFailure when the cotangent Laplacian of the
+///   interior is not positive definite (X untouched)
+Status SolveHarmonicInterior(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+  const std::vector<bool>& boundary, Eigen::MatrixXd& X)
+{
+  const Eigen::Index n = X.rows();
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(F.rows()) * 12);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      // Corner c is opposite the edge (i, j).
+      const int k = F(f, c), i = F(f, (c + 1) % 3), j = F(f, (c + 2) % 3);
+      const Eigen::Vector3d a = (V.row(i) - V.row(k)).transpose();
+      const Eigen::Vector3d b = (V.row(j) - V.row(k)).transpose();
+      const double sine = a.cross(b).norm();
+      if (!(sine > 0.0))
+      {
+        continue; // a face without area has no angle to keep
+      }
+      const double w = 0.5 * a.dot(b) / sine;
+      entries.emplace_back(i, j, -w);
+      entries.emplace_back(j, i, -w);
+      entries.emplace_back(i, i, w);
+      entries.emplace_back(j, j, w);
+    }
+  }
+  Eigen::SparseMatrix<double> L(n, n);
+  L.setFromTriplets(entries.begin(), entries.end());
+  std::vector<int> held;
+  Eigen::MatrixXd fixedPart = Eigen::MatrixXd::Zero(n, 2);
+  for (Eigen::Index v = 0; v < n; ++v)
+  {
+    if (boundary[static_cast<std::size_t>(v)])
+    {
+      held.push_back(static_cast<int>(v));
+      fixedPart.row(v) = X.row(v);
+    }
+  }
+  SparseCholeskySolver solver;
+  solver.SetPinned(held);
+  const Status status = solver.Factorize(L);
+  if (!status.Ok())
+  {
+    return status;
+  }
+  // L (fixed + free) = 0 on the interior rows.
+  const Eigen::MatrixXd freePart = solver.Solve(-(L * fixedPart));
+  if (!freePart.allFinite())
+  {
+    return Status(StatusCode::NumericalFailure, "harmonic interior: non-finite solution");
+  }
+  X = fixedPart + freePart;
+  return Status::Success();
+}
+
 } // namespace
 
 int CountCollapsedFaces(const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F)
@@ -1450,6 +1515,36 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
   if (!status.Ok())
   {
     return status;
+  }
+  result->HarmonicInterior = false;
+  if (options.HarmonicInterior)
+  {
+    // Kept only where it is better: no more inverted faces, lower mean angle
+    // error (measured face_alex_3holes 1.38 -> 1.20 degrees, see
+    // Documentation/AlgorithmNotes-RicciFlow.md).
+    std::vector<bool> boundary(static_cast<std::size_t>(X.rows()), false);
+    for (const std::vector<int>& loop : boundaryLoops)
+    {
+      for (int v : loop)
+      {
+        boundary[static_cast<std::size_t>(v)] = true;
+      }
+    }
+    Eigen::MatrixXd harmonic = X;
+    if (SolveHarmonicInterior(mesh.V, mesh.F, boundary, harmonic).Ok())
+    {
+      DistortionStatistics flow, replaced;
+      ComputeDistortion(mesh.V, X, mesh.F, &flow);
+      ComputeDistortion(mesh.V, harmonic, mesh.F, &replaced);
+      const auto inverted = [&](const Eigen::MatrixXd& P)
+      { return (SignedFaceAreas2D(P, mesh.F).array() <= 0.0).count(); };
+      if (inverted(harmonic) <= inverted(X) &&
+        replaced.MeanAngleErrorDegrees < flow.MeanAngleErrorDegrees)
+      {
+        X.swap(harmonic);
+        result->HarmonicInterior = true;
+      }
+    }
   }
   // Exterior loop -> unit circle at the origin.
   {

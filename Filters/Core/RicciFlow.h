@@ -57,6 +57,17 @@
 //  - Layout. Every intrinsic face gets its rotation by a breadth-first walk
 //    over the faces, then all positions come from one global least-squares
 //    solve of the edge vectors (no error build-up along the walk).
+//  - Harmonic interior (RicciFlowOptions::HarmonicInterior). The interior
+//    points are then replaced by the harmonic map of the 3-D mesh (cotangent
+//    weights) with every boundary point held where the layout put it. For a
+//    fixed boundary that is the least-squares conformal map, so the circle
+//    domain is kept and the map gets closer to conformal on the original
+//    faces: the flow is conformal on its intrinsic (flipped) triangulation,
+//    not on the input's. Kept only where it inverts no more faces and lowers
+//    the mean corner-angle error (it does on 6 of the 11 real meshes with
+//    vertex scaling, e.g. face_alex_3holes 1.38 -> 1.20 degrees). It
+//    reproduces linear maps, so a planar input still maps to itself up to a
+//    Möbius map.
 //  - Normalisation. The exterior loop's fitted circle becomes the unit circle
 //    centred at the origin; then the disk automorphism z -> (z - a)/(1 - conj(a) z)
 //    that puts the centroid of the vertex images, weighted by the vertices'
@@ -114,6 +125,12 @@ struct RicciFlowOptions
   /// Index into the boundary loops of the loop that becomes the unit circle;
   /// -1 picks the longest loop in 3-D.
   int ExteriorLoop = -1;
+  /// Replace the interior vertices of the layout by the harmonic map of the
+  /// 3-D mesh (cotangent weights) with every boundary vertex held where the
+  /// flow put it, i.e. the least-squares conformal map for that circle
+  /// boundary; kept only if it inverts no more faces and lowers the mean
+  /// corner-angle error (RicciFlowResult::HarmonicInterior).
+  bool HarmonicInterior = true;
   /// Called with the estimated fraction done in [0, 1] and the phase name;
   /// returning false aborts the solver (StatusCode::Aborted).
   std::function<bool(double fraction, const char* phase)> Progress;
@@ -144,6 +161,9 @@ struct RicciFlowResult
   /// passes through the other loop vertices; Roundness, HoleCenters and
   /// HoleRadii are measured on the loops without them.
   std::vector<int> EarVertices;
+  /// Whether the interior positions are the harmonic ones
+  /// (RicciFlowOptions::HarmonicInterior); false: the flow's layout.
+  bool HarmonicInterior = false;
   /// Newton steps (linear solves) and numeric factorizations of the Hessian
   /// (a factorization is reused while it still reduces the residual fast).
   int NewtonIterations = 0;

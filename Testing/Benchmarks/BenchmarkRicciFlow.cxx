@@ -3,7 +3,9 @@
 // (default ../shared/data/meshes, bad/ skipped) both conformal schemes of
 // ComputeCircleDomainMap, one Markdown row each: faces, loops, scheme,
 // converged, Newton steps, outer iterations, seconds, mean absolute
-// corner-angle error in degrees, roundness, inverted and collapsed faces.
+// corner-angle error in degrees (of the result and, from one more run with
+// RicciFlowOptions::HarmonicInterior off, of the flow's own layout), whether
+// the harmonic interior was kept, roundness, inverted and collapsed faces.
 // Seconds: median of --repeat runs (default 1).
 //
 //   BenchmarkRicciFlow [FOLDER] [--markdown FILE] [--repeat N]
@@ -59,14 +61,24 @@ std::string RunScheme(const std::string& name, const vtkParameterizationInput& p
   {
     row << "no: " << status.Message << " | " << result.NewtonIterations << " | "
         << result.OuterIterations << " | " << Format(seconds[seconds.size() / 2], 2)
-        << " | - | - | - | - |";
+        << " | - | - | - | - | - | - |";
     return row.str();
   }
-  omtparam::DistortionStatistics distortion;
+  omtparam::DistortionStatistics distortion, flowDistortion;
   omtparam::ComputeDistortion(prepared.Mesh.V, result.UV, prepared.Mesh.F, &distortion);
+  omtparam::RicciFlowOptions flowOnly = options;
+  flowOnly.HarmonicInterior = false;
+  omtparam::RicciFlowResult flow;
+  std::string flowError = "-";
+  if (omtparam::ComputeCircleDomainMap(prepared.Mesh, prepared.Loops, flowOnly, &flow).Ok())
+  {
+    omtparam::ComputeDistortion(prepared.Mesh.V, flow.UV, prepared.Mesh.F, &flowDistortion);
+    flowError = Format(flowDistortion.MeanAngleErrorDegrees, 3);
+  }
   row << "yes | " << result.NewtonIterations << " | " << result.OuterIterations << " | "
       << Format(seconds[seconds.size() / 2], 2) << " | "
-      << Format(distortion.MeanAngleErrorDegrees, 3) << " | " << Format(result.Roundness, 1, true)
+      << Format(distortion.MeanAngleErrorDegrees, 3) << " | " << flowError << " | "
+      << (result.HarmonicInterior ? "yes" : "no") << " | " << Format(result.Roundness, 1, true)
       << " | " << result.InvertedFaces << " | " << result.CollapsedFaces << " |";
   return row.str();
 }
@@ -110,8 +122,9 @@ int main(int argc, char* argv[])
   std::ostringstream table;
   table
     << "| mesh | faces | loops | scheme | converged | Newton steps | outer iterations | seconds "
-       "| mean angle error (deg) | roundness | inverted | collapsed |\n"
-    << "|---|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+       "| mean angle error (deg) | flow only (deg) | harmonic interior | roundness | inverted "
+       "| collapsed |\n"
+    << "|---|---:|---:|---|---|---:|---:|---:|---:|---:|---|---:|---:|---:|\n";
   std::cout << table.str() << std::flush;
   for (const fs::path& path : meshes)
   {

@@ -5,6 +5,7 @@
 // invariant under rigid motions and scaling of the input. Every successful
 // run is also checked for the solver contract: curvature error within the
 // tolerance, every loop round, no inverted face, UV in the closed unit disk.
+#include "Distortion.h"
 #include "IntrinsicTriangulation.h"
 #include "MeshTopology.h"
 #include "RicciFlow.h"
@@ -20,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <iostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -241,6 +243,44 @@ TEST(RicciFlow, ColonTubeBothSchemes)
     ASSERT_EQ(result.HoleRadii.size(), 1u);
     EXPECT_GT(result.HoleRadii[0], 0.0);
     EXPECT_LT(result.HoleRadii[0], 1.0);
+  }
+}
+
+// The harmonic interior (the default) keeps every contract of the map
+// (MapAndCheck) and never raises the mean corner-angle error; on a curved
+// surface with holes (a paraboloid z = |x|^2 over a planar circle domain) it
+// halves vertex scaling's. Switched off, the interior points are the flow's own.
+TEST(RicciFlow, HarmonicInteriorLowersTheAngleError)
+{
+  const std::vector<Circle> holes = { { 0.35, 0.1, 0.2 }, { -0.3, -0.3, 0.15 } };
+  TriangleMesh mesh = PlanarDelaunay(MakeCircleDomain(holes, 0.04));
+  const Eigen::VectorXd height = mesh.V.leftCols(2).rowwise().squaredNorm();
+  mesh.V.conservativeResize(Eigen::NoChange, 3);
+  mesh.V.col(2) = height;
+  for (ConformalScheme scheme : Schemes)
+  {
+    SCOPED_TRACE(ConformalSchemeName(scheme));
+    RicciFlowOptions flowOnly;
+    flowOnly.HarmonicInterior = false;
+    const RicciFlowResult flow = MapAndCheck(mesh, scheme, flowOnly);
+    const RicciFlowResult harmonic = MapAndCheck(mesh, scheme);
+    EXPECT_FALSE(flow.HarmonicInterior);
+    DistortionStatistics flowDistortion, harmonicDistortion;
+    ComputeDistortion(mesh.V, flow.UV, mesh.F, &flowDistortion);
+    ComputeDistortion(mesh.V, harmonic.UV, mesh.F, &harmonicDistortion);
+    // Never worse; circle packing is already closer to conformal here (measured
+    // 0.30 deg, harmonic 0.51) and keeps its points, vertex scaling's 1.02
+    // deg drop to 0.51.
+    EXPECT_LE(harmonicDistortion.MeanAngleErrorDegrees, flowDistortion.MeanAngleErrorDegrees);
+    if (scheme == ConformalScheme::VertexScaling)
+    {
+      EXPECT_TRUE(harmonic.HarmonicInterior);
+      EXPECT_LT(
+        harmonicDistortion.MeanAngleErrorDegrees, 0.6 * flowDistortion.MeanAngleErrorDegrees);
+    }
+    std::cout << ConformalSchemeName(scheme) << " mean angle error: flow "
+              << flowDistortion.MeanAngleErrorDegrees << " deg, harmonic interior "
+              << harmonicDistortion.MeanAngleErrorDegrees << " deg\n";
   }
 }
 

@@ -297,6 +297,43 @@ TEST(ParameterizationFilters, ExteriorBoundaryOutOfRangeIsAnError)
   EXPECT_NEAR(exteriorRadii[1], 1.0, 1e-12);
 }
 
+TEST(ParameterizationFilters, HarmonicInteriorIsReportedAndCanBeSwitchedOff)
+{
+  // A paraboloid over a circle domain with two holes: the harmonic interior
+  // lowers vertex scaling's angle error there (TestRicciFlow.cxx), so it is
+  // kept by default; switched off, the flow's own points come out.
+  omtparam::TriangleMesh mesh =
+    syn::MakeCircleDomain({ { 0.35, 0.1, 0.2 }, { -0.3, -0.3, 0.15 } }, 0.04);
+  const Eigen::VectorXd height = mesh.V.leftCols(2).rowwise().squaredNorm();
+  mesh.V.conservativeResize(Eigen::NoChange, 3);
+  mesh.V.col(2) = height;
+  auto input = omtparam_io::ToPolyData(mesh);
+  vtkNew<vtkRicciFlowCircleDomain> filter;
+  filter->SetInputData(input);
+  double meanAngleDistortion[2] = { 0.0, 0.0 };
+  for (int harmonic : { 1, 0 })
+  {
+    SCOPED_TRACE(harmonic ? "harmonic interior" : "flow only");
+    filter->SetHarmonicInterior(harmonic);
+    filter->Update();
+    ASSERT_EQ(filter->GetStatus(), vtkParameterizationFilter::StatusOk)
+      << filter->GetStatusMessage();
+    vtkPolyData* output = filter->GetOutput();
+    vtkDataArray* used = output->GetFieldData()->GetArray("RicciFlowHarmonicInterior");
+    ASSERT_TRUE(used);
+    EXPECT_EQ(used->GetTuple1(0), harmonic);
+    EXPECT_EQ(output->GetFieldData()->GetArray("RicciFlowInvertedFaces")->GetTuple1(0), 0.0);
+    vtkDataArray* angle = output->GetCellData()->GetArray("AngleDistortion");
+    ASSERT_TRUE(angle);
+    for (vtkIdType c = 0; c < angle->GetNumberOfTuples(); ++c)
+    {
+      meanAngleDistortion[harmonic] += angle->GetTuple1(c) / angle->GetNumberOfTuples();
+    }
+  }
+  // sigma_max / sigma_min closer to 1 with the harmonic interior.
+  EXPECT_LT(meanAngleDistortion[1] - 1.0, meanAngleDistortion[0] - 1.0);
+}
+
 TEST(ParameterizationFilters, PropertiesAreClampedAndPrinted)
 {
   vtkNew<vtkRicciFlowCircleDomain> ricci;
@@ -309,9 +346,9 @@ TEST(ParameterizationFilters, PropertiesAreClampedAndPrinted)
   std::ostringstream printed;
   ricci->Print(printed);
   for (const char* name :
-    { "Scheme", "CurvatureTolerance", "RoundnessTolerance", "MaximumIterations", "ExteriorBoundary",
-      "OutputFlattened", "TCoordsArrayName", "ConformalFactorArrayName", "BoundaryLoopArrayName",
-      "AreaDistortionArrayName", "AngleDistortionArrayName" })
+    { "Scheme", "CurvatureTolerance", "RoundnessTolerance", "MaximumIterations", "HarmonicInterior",
+      "ExteriorBoundary", "OutputFlattened", "TCoordsArrayName", "ConformalFactorArrayName",
+      "BoundaryLoopArrayName", "AreaDistortionArrayName", "AngleDistortionArrayName" })
   {
     EXPECT_NE(printed.str().find(name), std::string::npos) << name;
   }

@@ -50,7 +50,8 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rc == 0, "--help exits 0")
     for option in ("--flatmap", "--resolution", "--output", "--conformal-only", "--report", "--screenshot", "--verbose",
                    "--exterior-boundary", "--scheme", "--curvature-tolerance", "--tolerance",
-                   "--hole-scale", "--hole-scales", "--importance", "--help", "exit codes"):
+                   "--hole-scale", "--hole-scales", "--importance", "--no-harmonic-interior", "--help",
+                   "exit codes"):
         check(option in out, f"--help documents {option}")
 
     # Bad arguments.
@@ -111,6 +112,16 @@ with tempfile.TemporaryDirectory() as tmp:
     check(stats.get("AreaRatioStd", 1) <= 0.04, f"report area-ratio std {stats.get('AreaRatioStd')}")
     check(stats.get("OMTMaxRelativeAreaError", 1) <= 1e-8, "report OMT residual")
     check(os.path.exists(flatmap) and os.path.getsize(flatmap) > 1000, "flat map written")
+
+    # Stage 1's harmonic interior is reported, and --no-harmonic-interior switches it off.
+    face = os.path.join(shared_dir, "face_alex_3holes.vtp")
+    if os.path.exists(face):
+        for extra, expected in (([], 1), (["--no-harmonic-interior"], 0)):
+            rc, _, err = run(face, "-o", os.path.join(tmp, "face.vtp"), "--conformal-only",
+                             "--report", report, *extra)
+            with open(report) as f:
+                used = json.load(f)["statistics"].get("RicciFlowHarmonicInterior")
+            check(rc == 0 and used == expected, f"face_alex {extra}: exit {rc}, harmonic {used}, {err!r}")
 
     # Other readable formats: the same tube as .ply, .stl, .obj, .off and legacy .vtk.
     from_ply = os.path.join(tmp, "tube.ply")
