@@ -321,6 +321,16 @@ int vtkOMTAreaPreserving::RequestData(
                     << " faces are inverted in the area-preserving map: the map is not "
                        "bijective there");
   }
+  // A hole of non-positive area is the one overlap the face orientations
+  // cannot show: every face positive, yet faces lie over each other round it.
+  const int invertedHoles = static_cast<int>(std::count_if(
+    result.HoleAreas.begin(), result.HoleAreas.end(), [](double area) { return !(area > 0.0); }));
+  if (invertedHoles > 0)
+  {
+    vtkWarningMacro(<< invertedHoles
+                    << " holes have non-positive area in the area-preserving map: the faces "
+                       "round them overlap, the map is not bijective there");
+  }
   this->CopyInputToOutput(prepared, output);
   if (stage1)
   {
@@ -343,6 +353,7 @@ int vtkOMTAreaPreserving::RequestData(
   AddFieldValue(output, "AreaRatioStd", result.AreaRatioStd);
   AddFieldValue(output, "AreaRatioWithin10Percent", result.FractionWithin10Percent);
   AddFieldValue(output, "InvertedFaces", result.InvertedFaces);
+  AddFieldValue(output, "InvertedHoles", invertedHoles);
   AddFieldValue(output, "OMTRefinementSteps", result.RefinementSteps);
   AddFieldValue(output, "OMTBiasCorrectionSkipped", result.BiasCorrectionSkipped ? 1.0 : 0.0);
   this->Succeed();

@@ -54,6 +54,7 @@
 
 #include <Eigen/SparseCore>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -188,6 +189,18 @@ int CountOutsideDisk(const Eigen::MatrixXd& UV)
   return count;
 }
 
+/// Signed area enclosed by a closed loop of UV points (positive counter-clockwise).
+double LoopArea(const Eigen::MatrixXd& UV, const std::vector<int>& loop)
+{
+  double area = 0.0;
+  for (std::size_t k = 0; k < loop.size(); ++k)
+  {
+    const int a = loop[k], b = loop[(k + 1) % loop.size()];
+    area += 0.5 * (UV(a, 0) * UV(b, 1) - UV(a, 1) * UV(b, 0));
+  }
+  return area;
+}
+
 /// Face-area refinement (see the .cxx header comment): Levenberg-Marquardt on
 /// the relative face-area residuals r_f = (A_f(x) - T_f) / T_f, starting from
 /// the OMT placement. Exterior-loop vertices stay fixed, or, with
@@ -196,23 +209,40 @@ int CountOutsideDisk(const Eigen::MatrixXd& UV)
 /// inner-loop ones included, move freely. A step is accepted only if
 /// it lowers sum r_f^2 and leaves no more non-positive faces than before, so an
 /// embedding stays an embedding and inverted faces can only be removed.
+/// Each hole keeps its area as one more residual, weighted as the faces it
+/// would hold: w_h (H_h(x) - T_h) / T_h with w_h^2 = T_h / (mean face
+/// target). Its gradient couples all vertices of its loop, so it enters the
+/// Gauss-Newton matrix as a rank-one term, solved by the Woodbury identity
+/// on the sparse factorization of the face part.
 ///   F  #F by 3, targets  #F positive target areas
 ///   exteriorLoop  vertices on the unit circle
 ///   slideExteriorLoop  whether they may move along it
+///   holes  inner loops (clockwise), holeTargets  their positive target areas
 ///   maximumSteps  accepted steps at most
 ///   UV  #V by 2, refined in place
 ///   returns the number of accepted steps
 int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
-  const std::vector<int>& exteriorLoop, bool slideExteriorLoop, int maximumSteps,
-  Eigen::MatrixXd& UV)
+  const std::vector<int>& exteriorLoop, bool slideExteriorLoop,
+  const std::vector<std::vector<int>>& holes, const std::vector<double>& holeTargets,
+  int maximumSteps, Eigen::MatrixXd& UV)
 {
   const int nv = static_cast<int>(UV.rows());
   const Eigen::Index m = F.rows();
+  const double meanTarget = targets.mean();
+  auto holeWeight = [&](std::size_t h) { return std::sqrt(holeTargets[h] / meanTarget); };
   auto energy = [&](const Eigen::MatrixXd& X, int* nonPositive)
   {
     const Eigen::VectorXd areas = SignedFaceAreas2D(X, F);
     *nonPositive = static_cast<int>((areas.array() <= 0.0).count());
-    return ((areas - targets).array() / targets.array()).square().sum();
+    double sum = ((areas - targets).array() / targets.array()).square().sum();
+    for (std::size_t h = 0; h < holes.size(); ++h)
+    {
+      // Inner loops run clockwise: the hole's area is minus the loop's.
+      const double residual =
+        holeWeight(h) * (-LoopArea(X, holes[h]) - holeTargets[h]) / holeTargets[h];
+      sum += residual * residual;
+    }
+    return sum;
   };
   SparseCholeskySolver solver;
   int nonPositive = 0;
@@ -295,7 +325,36 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
         }
       }
     }
-    const double scale = diagonal.maxCoeff();
+    // Hole rows g_h (one column each): d(w_h r_h)/d(unknowns). Their G G^T
+    // stays out of the sparse matrix (Woodbury below), but not out of the damping.
+    Eigen::VectorXd holeDiagonal = Eigen::VectorXd::Zero(unknowns);
+    Eigen::MatrixXd holeGradients =
+      Eigen::MatrixXd::Zero(unknowns, static_cast<Eigen::Index>(holes.size()));
+    for (std::size_t h = 0; h < holes.size(); ++h)
+    {
+      const std::vector<int>& loop = holes[h];
+      const double w = holeWeight(h) / holeTargets[h];
+      const double residual =
+        holeWeight(h) * (-LoopArea(UV, loop) - holeTargets[h]) / holeTargets[h];
+      for (std::size_t t = 0; t < loop.size(); ++t)
+      {
+        const int v = loop[t];
+        const int next = loop[(t + 1) % loop.size()];
+        const int previous = loop[(t + loop.size() - 1) % loop.size()];
+        if (onCircle[v])
+        {
+          continue; // an inner loop never touches the unit circle; kept safe
+        }
+        // d(-A)/dx_v and d(-A)/dy_v of the shoelace area A.
+        const double gx = -0.5 * (UV(next, 1) - UV(previous, 1)) * w;
+        const double gy = -0.5 * (UV(previous, 0) - UV(next, 0)) * w;
+        holeGradients(column[v], static_cast<Eigen::Index>(h)) += gx;
+        holeGradients(column[v] + 1, static_cast<Eigen::Index>(h)) += gy;
+      }
+      rhs -= holeGradients.col(static_cast<Eigen::Index>(h)) * residual;
+      holeDiagonal += holeGradients.col(static_cast<Eigen::Index>(h)).cwiseAbs2();
+    }
+    const double scale = (diagonal + holeDiagonal).maxCoeff();
     // A circle vertex moves at most a quarter of the way to its nearer loop
     // neighbour per step: unlimited, the first Gauss-Newton steps slid the
     // exterior loop far and the refinement ended in a worse state (measured
@@ -315,7 +374,8 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
       triplets.resize(offDiagonal);
       for (int i = 0; i < unknowns; ++i)
       {
-        triplets.emplace_back(i, i, (1.0 + lambda) * diagonal(i) + 1e-12 * scale);
+        triplets.emplace_back(
+          i, i, diagonal(i) + lambda * (diagonal(i) + holeDiagonal(i)) + 1e-12 * scale);
       }
       Eigen::SparseMatrix<double> H(unknowns, unknowns);
       H.setFromTriplets(triplets.begin(), triplets.end());
@@ -324,40 +384,69 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
         lambda *= 4.0;
         continue;
       }
-      const Eigen::VectorXd dx = solver.Solve(rhs).col(0);
-      Eigen::MatrixXd trial = UV;
-      for (int k = 0; k < nv; ++k)
+      // (M + G G^T)^-1 b = z - U (I + G^T U)^-1 G^T z with M z = b, M U = G.
+      const Eigen::Index k = holeGradients.cols();
+      Eigen::MatrixXd columns(unknowns, 1 + k);
+      columns.col(0) = rhs;
+      columns.rightCols(k) = holeGradients;
+      const Eigen::MatrixXd solved = solver.Solve(columns);
+      Eigen::VectorXd dx = solved.col(0);
+      if (k > 0)
       {
-        if (onCircle[k] && !slideExteriorLoop)
+        const Eigen::MatrixXd U = solved.rightCols(k);
+        const Eigen::MatrixXd capacitance =
+          Eigen::MatrixXd::Identity(k, k) + holeGradients.transpose() * U;
+        dx -= U * capacitance.ldlt().solve(holeGradients.transpose() * dx);
+      }
+      // The step, then down to 1/32 of it on the same factorization, before
+      // the damping is raised (a new factorization): a rejected full step is
+      // mostly one that folds a face or overshoots, which a shorter one on
+      // the same direction avoids. Raising the damping instead turned the
+      // direction towards steepest descent, and the refinement stalled in
+      // front of near-folds: measured with the halvings, amoeba_annulus std
+      // 0.090 -> 0.026 (max 7.1 -> 1.5), colon_descending 29 -> 0 inverted
+      // faces (std 0.69 -> 0.054), and stage 2 25-60 % faster (fewer
+      // factorizations) on the other real meshes at equal or lower std.
+      for (int halving = 0; halving < 6 && !improved; ++halving)
+      {
+        const double scale = std::ldexp(1.0, -halving);
+        Eigen::MatrixXd trial = UV;
+        for (int k = 0; k < nv; ++k)
         {
-          continue;
+          if (onCircle[k] && !slideExteriorLoop)
+          {
+            continue;
+          }
+          if (onCircle[k])
+          {
+            const double limit = 0.25 * gaps(k);
+            trial.row(k) += std::clamp(scale * dx(column[k]), -limit, limit) * tangent.row(k);
+            trial.row(k) /= trial.row(k).norm();
+          }
+          else
+          {
+            trial(k, 0) += scale * dx(column[k]);
+            trial(k, 1) += scale * dx(column[k] + 1);
+          }
         }
-        if (onCircle[k])
+        int trialNonPositive = 0;
+        const double trialEnergy = energy(trial, &trialNonPositive);
+        const int trialOutside = CountOutsideDisk(trial);
+        if (trialEnergy < current && trialNonPositive <= nonPositive && trialOutside <= outside)
         {
-          const double limit = 0.25 * gaps(k);
-          trial.row(k) += std::clamp(dx(column[k]), -limit, limit) * tangent.row(k);
-          trial.row(k) /= trial.row(k).norm();
-        }
-        else
-        {
-          trial(k, 0) += dx(column[k]);
-          trial(k, 1) += dx(column[k] + 1);
+          improved = true;
+          UV.swap(trial);
+          current = trialEnergy;
+          nonPositive = trialNonPositive;
+          outside = trialOutside;
+          if (halving == 0)
+          {
+            lambda = std::max(1e-6, lambda / 3.0);
+          }
+          ++accepted;
         }
       }
-      int trialNonPositive = 0;
-      const double trialEnergy = energy(trial, &trialNonPositive);
-      const int trialOutside = CountOutsideDisk(trial);
-      if (trialEnergy < current && trialNonPositive <= nonPositive && trialOutside <= outside)
-      {
-        improved = true;
-        UV.swap(trial);
-        current = trialEnergy;
-        nonPositive = trialNonPositive;
-        outside = trialOutside;
-        lambda = std::max(1e-6, lambda / 3.0);
-        ++accepted;
-      }
-      else
+      if (!improved)
       {
         lambda *= 4.0;
       }
@@ -567,21 +656,6 @@ int UntangleInvertedFaces(
   }
   return static_cast<int>(faces.size());
 }
-
-namespace
-{
-/// Signed area enclosed by a closed loop of UV points (positive counter-clockwise).
-double LoopArea(const Eigen::MatrixXd& UV, const std::vector<int>& loop)
-{
-  double area = 0.0;
-  for (std::size_t k = 0; k < loop.size(); ++k)
-  {
-    const int a = loop[k], b = loop[(k + 1) % loop.size()];
-    area += 0.5 * (UV(a, 0) * UV(b, 1) - UV(a, 1) * UV(b, 0));
-  }
-  return area;
-}
-} // namespace
 
 void ComputeAreaRatioStatistics(const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV,
   const Eigen::MatrixXi& F, AreaPreservingResult* result)
@@ -851,13 +925,31 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     }
     faceTargets *= SignedFaceAreas2D(uv, mesh3d.F).sum() / faceTargets.sum();
     const std::vector<int>& circle = loops[exteriorLoop];
-    int steps = RefineFaceAreas(mesh3d.F, faceTargets, circle, false, faceAreaRefinementSteps, uv);
+    // The holes keep the areas the placement gave them (the OMT's hole
+    // cells): unheld, they drifted by up to 1 % (face_alex_3holes,
+    // colon_caecum). A hole smaller than a mean face is left free: its
+    // relative residual would dominate the system (colon_descending's hole,
+    // 3e-6 of a face, then took the std from 0.054 to 2.1).
+    std::vector<std::vector<int>> holes;
+    std::vector<double> holeTargets;
+    for (int l = 0; l < numberOfLoops; ++l)
+    {
+      const double area = -LoopArea(uv, loops[l]);
+      if (l != exteriorLoop && area >= faceTargets.mean())
+      {
+        holes.push_back(loops[l]);
+        holeTargets.push_back(area);
+      }
+    }
+    int steps = RefineFaceAreas(
+      mesh3d.F, faceTargets, circle, false, holes, holeTargets, faceAreaRefinementSteps, uv);
     if ((SignedFaceAreas2D(uv, mesh3d.F).array() <= 0.0).any())
     {
       // Faces the refinement could not turn: untangle them, then let the
       // refinement restore the areas around them (it cannot invert a face).
       UntangleInvertedFaces(mesh3d.F, onBoundary, 100, uv);
-      steps += RefineFaceAreas(mesh3d.F, faceTargets, circle, false, faceAreaRefinementSteps, uv);
+      steps += RefineFaceAreas(
+        mesh3d.F, faceTargets, circle, false, holes, holeTargets, faceAreaRefinementSteps, uv);
     }
     // Then the same with the exterior loop sliding along the circle: the
     // OMT sizes a circle vertex's arc by its cell, not by its faces, and an
@@ -866,7 +958,8 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     // steps slide the loop far): measured std with the fixed-then-sliding
     // passes colon_caecum 0.95 -> 0.0038, colon_splenic 0.042 -> 0.0019,
     // hand_disk 0.027 -> 0.021, the other meshes equal or lower.
-    steps += RefineFaceAreas(mesh3d.F, faceTargets, circle, true, faceAreaRefinementSteps, uv);
+    steps += RefineFaceAreas(
+      mesh3d.F, faceTargets, circle, true, holes, holeTargets, faceAreaRefinementSteps, uv);
     return steps;
   };
   result->RefinementSteps = refine(result->UV);

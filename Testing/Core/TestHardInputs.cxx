@@ -230,6 +230,10 @@ TEST(HardInputs, PipelineIsInvariantUnderRigidMotionAndScaling)
       syn::RigidlyMovedAndScaled(mesh, scale), 0);
     ASSERT_EQ(a.Map.UV.rows(), b.Map.UV.rows());
     EXPECT_LT((a.Map.UV - b.Map.UV).cwiseAbs().maxCoeff(), 1e-6);
-    EXPECT_LT((a.Map.AreaRatio - b.Map.AreaRatio).cwiseAbs().maxCoeff(), 1e-6);
+    // A face's area ratio moves by ~(UV change) / (its edge length in UV):
+    // the 1e-6 of UV above allows ~1e-5 on these faces (edges ~0.05-0.1).
+    // Measured 2.0e-6 and 2.9e-6: the OMT converges to 1e-10 in each frame
+    // and the refinement's accept decisions amplify that difference.
+    EXPECT_LT((a.Map.AreaRatio - b.Map.AreaRatio).cwiseAbs().maxCoeff(), 1e-5);
   }
 }

@@ -31,12 +31,10 @@ using omtparam_testing::FieldValue;
 const std::map<std::string, std::string>& KnownDefects()
 {
   static const std::map<std::string, std::string> defects = {
-    { "amoeba_annulus.vtp",
-      "the transport converges (36 steps, 1.7e-10) and no face is inverted after the "
-      "untangling, but std 0.090, max 7.1, 94.6 % within 10 %" },
     { "colon_descending_gca00060.vtp",
-      "the transport converges (25 steps, 5.4e-9) but the placement inverts 438 faces: 29 stay "
-      "inverted after refinement and untangling, std 0.69, max 49" },
+      "the transport converges and no face is inverted after refinement and untangling, but "
+      "std 0.054, max 2.6 (targets 0.04 and 2), and the hole, 3e-6 of a mean face as the "
+      "conformal map sizes it, ends with negative area (overlapping faces round it)" },
     { "colon_rectosigmoid_gca00060.vtp",
       "the conformal map collapses faces below double precision (tube closed at one end); from "
       "the bijective disk map the OMT line search fails at step 0 (near-coincident sites)" },
@@ -72,15 +70,16 @@ TEST_P(RealMeshOMT, MeetsTheAreaTargets)
   figures << "status " << area->GetStatus() << " " << area->GetStatusMessage() << "; Newton steps "
           << FieldValue(output, "OMTIterations") << ", residual "
           << FieldValue(output, "OMTMaxRelativeAreaError") << ", inverted "
-          << FieldValue(output, "InvertedFaces") << ", std " << FieldValue(output, "AreaRatioStd")
+          << FieldValue(output, "InvertedFaces") << ", inverted holes "
+          << FieldValue(output, "InvertedHoles") << ", std " << FieldValue(output, "AreaRatioStd")
           << ", max " << FieldValue(output, "AreaRatioMax") << ", within 10% "
           << FieldValue(output, "AreaRatioWithin10Percent") << ", "
           << FieldValue(output, "OMTSeconds") << " s";
   std::cout << name << ": " << figures.str() << "\n";
   const bool meetsTargets = ok && FieldValue(output, "OMTIterations") <= 50 &&
     FieldValue(output, "OMTMaxRelativeAreaError") <= area->GetTolerance() &&
-    FieldValue(output, "InvertedFaces") == 0 && FieldValue(output, "AreaRatioStd") <= 0.04 &&
-    FieldValue(output, "AreaRatioMax") <= 2.0 &&
+    FieldValue(output, "InvertedFaces") == 0 && FieldValue(output, "InvertedHoles") == 0 &&
+    FieldValue(output, "AreaRatioStd") <= 0.04 && FieldValue(output, "AreaRatioMax") <= 2.0 &&
     FieldValue(output, "AreaRatioWithin10Percent") >= 0.95;
   if (known != KnownDefects().end() && !meetsTargets)
   {
@@ -91,6 +90,7 @@ TEST_P(RealMeshOMT, MeetsTheAreaTargets)
   EXPECT_LE(FieldValue(output, "OMTIterations"), 50);
   EXPECT_LE(FieldValue(output, "OMTMaxRelativeAreaError"), area->GetTolerance());
   EXPECT_EQ(FieldValue(output, "InvertedFaces"), 0.0);
+  EXPECT_EQ(FieldValue(output, "InvertedHoles"), 0.0);
   EXPECT_LE(FieldValue(output, "AreaRatioStd"), 0.04);
   EXPECT_LE(FieldValue(output, "AreaRatioMax"), 2.0);
   EXPECT_GE(FieldValue(output, "AreaRatioWithin10Percent"), 0.95);
