@@ -50,6 +50,7 @@
 #include "AreaPreservingMap.h"
 
 #include "Distortion.h"
+#include "MeshTopology.h"
 #include "SparseSolver.h"
 
 #include <Eigen/SparseCore>
@@ -230,6 +231,9 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   const Eigen::Index m = F.rows();
   const double meanTarget = targets.mean();
   auto holeWeight = [&](std::size_t h) { return std::sqrt(holeTargets[h] / meanTarget); };
+  // w_h r_h; inner loops run clockwise, so the hole's area is minus the loop's.
+  auto holeResidual = [&](const Eigen::MatrixXd& X, std::size_t h)
+  { return holeWeight(h) * (-LoopArea(X, holes[h]) - holeTargets[h]) / holeTargets[h]; };
   auto energy = [&](const Eigen::MatrixXd& X, int* nonPositive)
   {
     const Eigen::VectorXd areas = SignedFaceAreas2D(X, F);
@@ -237,10 +241,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     double sum = ((areas - targets).array() / targets.array()).square().sum();
     for (std::size_t h = 0; h < holes.size(); ++h)
     {
-      // Inner loops run clockwise: the hole's area is minus the loop's.
-      const double residual =
-        holeWeight(h) * (-LoopArea(X, holes[h]) - holeTargets[h]) / holeTargets[h];
-      sum += residual * residual;
+      sum += holeResidual(X, h) * holeResidual(X, h);
     }
     return sum;
   };
@@ -334,8 +335,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     {
       const std::vector<int>& loop = holes[h];
       const double w = holeWeight(h) / holeTargets[h];
-      const double residual =
-        holeWeight(h) * (-LoopArea(UV, loop) - holeTargets[h]) / holeTargets[h];
+      const double residual = holeResidual(UV, h);
       for (std::size_t t = 0; t < loop.size(); ++t)
       {
         const int v = loop[t];
@@ -409,7 +409,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
       // factorizations) on the other real meshes at equal or lower std.
       for (int halving = 0; halving < 6 && !improved; ++halving)
       {
-        const double scale = std::ldexp(1.0, -halving);
+        const double fraction = std::ldexp(1.0, -halving);
         Eigen::MatrixXd trial = UV;
         for (int k = 0; k < nv; ++k)
         {
@@ -420,13 +420,13 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
           if (onCircle[k])
           {
             const double limit = 0.25 * gaps(k);
-            trial.row(k) += std::clamp(scale * dx(column[k]), -limit, limit) * tangent.row(k);
+            trial.row(k) += std::clamp(fraction * dx(column[k]), -limit, limit) * tangent.row(k);
             trial.row(k) /= trial.row(k).norm();
           }
           else
           {
-            trial(k, 0) += scale * dx(column[k]);
-            trial(k, 1) += scale * dx(column[k] + 1);
+            trial(k, 0) += fraction * dx(column[k]);
+            trial(k, 1) += fraction * dx(column[k] + 1);
           }
         }
         int trialNonPositive = 0;
@@ -797,14 +797,7 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     h += l == exteriorLoop ? 0 : 1;
   }
   const std::vector<std::vector<int>> rings = VertexRings(nv, mesh3d.F);
-  std::vector<bool> onBoundary(static_cast<std::size_t>(nv), false);
-  for (const auto& loop : loops)
-  {
-    for (int k : loop)
-    {
-      onBoundary[k] = true;
-    }
-  }
+  const std::vector<bool> onBoundary = LoopVertexFlags(nv, loops);
 
   result->Iterations = 0;
   result->ReferenceIterations = 0;

@@ -341,6 +341,19 @@ double BoundaryLoopLength(const Eigen::MatrixXd& V, const std::vector<int>& loop
   return length;
 }
 
+std::vector<bool> LoopVertexFlags(int numberOfVertices, const std::vector<std::vector<int>>& loops)
+{
+  std::vector<bool> flags(static_cast<size_t>(numberOfVertices), false);
+  for (const std::vector<int>& loop : loops)
+  {
+    for (int v : loop)
+    {
+      flags[static_cast<size_t>(v)] = true;
+    }
+  }
+  return flags;
+}
+
 int LongestBoundaryLoop(const Eigen::MatrixXd& V, const std::vector<std::vector<int>>& loops)
 {
   int longest = -1;

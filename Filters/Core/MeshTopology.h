@@ -120,6 +120,11 @@ int LongestBoundaryLoop(const Eigen::MatrixXd& V, const std::vector<std::vector<
 ///   V  #V by 2 or 3 positions, loop  ordered vertex indices
 double BoundaryLoopLength(const Eigen::MatrixXd& V, const std::vector<int>& loop);
 
+/// Flags of the vertices that lie on any of the given loops.
+///   numberOfVertices  #V, loops  vertex lists with indices in [0, #V)
+///   returns #V flags
+std::vector<bool> LoopVertexFlags(int numberOfVertices, const std::vector<std::vector<int>>& loops);
+
 } // namespace omtparam
 
 #endif

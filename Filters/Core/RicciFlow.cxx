@@ -1522,16 +1522,10 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
     // Kept only where it is better: no more inverted faces, lower mean angle
     // error (measured face_alex_3holes 1.38 -> 1.20 degrees, see
     // Documentation/AlgorithmNotes-RicciFlow.md).
-    std::vector<bool> boundary(static_cast<std::size_t>(X.rows()), false);
-    for (const std::vector<int>& loop : boundaryLoops)
-    {
-      for (int v : loop)
-      {
-        boundary[static_cast<std::size_t>(v)] = true;
-      }
-    }
     Eigen::MatrixXd harmonic = X;
-    if (SolveHarmonicInterior(mesh.V, mesh.F, boundary, harmonic).Ok())
+    if (SolveHarmonicInterior(
+          mesh.V, mesh.F, LoopVertexFlags(static_cast<int>(X.rows()), boundaryLoops), harmonic)
+          .Ok())
     {
       DistortionStatistics flow, replaced;
       ComputeDistortion(mesh.V, X, mesh.F, &flow);
