@@ -916,6 +916,11 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
           3.0;
       }
     }
+    // A face without 3-D area (validation only warns about it) would get a
+    // zero target and an infinite relative residual, which stops every step
+    // of the refinement; it gets a millionth of the mean face instead.
+    const double floorTarget = 1e-6 * faceTargets.mean();
+    faceTargets = faceTargets.array().max(floorTarget).matrix();
     faceTargets *= SignedFaceAreas2D(uv, mesh3d.F).sum() / faceTargets.sum();
     const std::vector<int>& circle = loops[exteriorLoop];
     // The holes keep the areas the placement gave them (the OMT's hole
