@@ -10,10 +10,12 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkLogger.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkRicciFlowCircleDomain.h"
+#include "vtkStringArray.h"
 
 #include "AreaPreservingMap.h"
 #include "BijectiveDiskMap.h"
@@ -228,54 +230,38 @@ int vtkOMTAreaPreserving::RequestData(
     }
   }
 
-  // Where the conformal map collapses faces below double precision (long
-  // tubes closed at one end), the transport starts from a bijective disk map
-  // with the same exterior loop instead; the conformal map is still kept.
-  Eigen::MatrixXd startUV = conformalUV;
-  std::vector<Eigen::Vector2d> holeCenters;
-  std::vector<double> holeRadii;
-  const int collapsed = omtparam::CountCollapsedFaces(conformalUV, prepared.Mesh.F);
-  if (collapsed > 0)
+  // Where the conformal map collapses faces below double precision, or
+  // shrinks a disk round its tip beyond what the transport can start from
+  // (long tubes closed at one end), the sites come from another start with the
+  // same exterior loop (ComputeTransportStart); the conformal map is kept.
+  omtparam::TransportStart start;
   {
-    vtkWarningMacro(<< "the conformal map collapses " << collapsed
-                    << " faces (below double precision): the transport starts from a bijective "
-                       "disk map with the same exterior loop instead");
-    const omtparam::Status status = omtparam::ComputeBijectiveDiskMap(
-      prepared.Mesh, prepared.Loops, conformalUV, &startUV, &holeCenters);
+    const omtparam::Status status =
+      omtparam::ComputeTransportStart(prepared.Mesh, prepared.Loops, 0, conformalUV, &start);
     if (!status.Ok())
     {
       this->Fail(output, static_cast<int>(status.Code), status.Message);
       return 1;
     }
   }
+  if (start.Kind == omtparam::TransportStartKind::BijectiveDiskMap)
+  {
+    vtkWarningMacro(<< "the conformal map collapses " << start.CollapsedFaces
+                    << " faces (below double precision) or has faces at " << start.SmallestAreaRatio
+                    << " of their area share: the transport starts from a bijective disk map "
+                       "with the same exterior loop instead");
+  }
+  else if (start.Kind == omtparam::TransportStartKind::RadialAreaStart)
+  {
+    vtkDebugMacro(<< "the conformal map has faces at " << start.SmallestAreaRatio
+                  << " of their area share: the sites are spread radially by area first");
+  }
+  const Eigen::MatrixXd& startUV = start.UV;
+  const std::vector<Eigen::Vector2d>& holeCenters = start.HoleCenters;
+  const std::vector<double>& holeRadii = start.HoleRadii;
   std::vector<double> holeScales;
   for (size_t l = 1; l < prepared.Loops.size(); ++l)
   {
-    Eigen::MatrixXd points(prepared.Loops[l].size(), 2);
-    for (size_t k = 0; k < prepared.Loops[l].size(); ++k)
-    {
-      points.row(k) = startUV.row(prepared.Loops[l][k]);
-    }
-    if (collapsed > 0)
-    {
-      // The hole is a star-shaped polygon: its area sets the hole's mass.
-      double area = 0.0;
-      for (Eigen::Index k = 0; k < points.rows(); ++k)
-      {
-        const Eigen::Index next = (k + 1) % points.rows();
-        area += points(k, 0) * points(next, 1) - points(next, 0) * points(k, 1);
-      }
-      holeRadii.push_back(std::sqrt(std::abs(0.5 * area) / 3.14159265358979323846));
-    }
-    else
-    {
-      // Hole circles fitted to the inner loops' conformal images (loop order).
-      Eigen::Vector2d center;
-      double radius = 0.0;
-      omtparam::FitCircle(points, center, radius);
-      holeCenters.push_back(center);
-      holeRadii.push_back(radius);
-    }
     holeScales.push_back(this->HoleAreaScale * this->GetHoleScale(static_cast<int>(l) - 1));
   }
 
@@ -343,7 +329,13 @@ int vtkOMTAreaPreserving::RequestData(
     ScatterToInputPoints(prepared, conformalUV, this->ConformalTCoordsArrayName));
   AttachParameterization(prepared, result.UV, this->TCoordsArrayName, this->AreaDistortionArrayName,
     this->AngleDistortionArrayName, this->OutputFlattened, output);
-  AddFieldValue(output, "OMTStartCollapsedFaces", collapsed);
+  AddFieldValue(output, "OMTStartCollapsedFaces", start.CollapsedFaces);
+  {
+    vtkNew<vtkStringArray> kind;
+    kind->SetName("OMTStart");
+    kind->InsertNextValue(omtparam::TransportStartName(start.Kind));
+    output->GetFieldData()->AddArray(kind);
+  }
   AddFieldValue(output, "OMTIterations", result.Iterations);
   AddFieldValue(output, "OMTReferenceIterations", result.ReferenceIterations);
   AddFieldValue(output, "OMTMaxRelativeAreaError", result.MaxRelativeAreaError);

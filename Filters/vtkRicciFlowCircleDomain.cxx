@@ -94,6 +94,11 @@ bool vtkRicciFlowCircleDomain::ComputeMap(vtkParameterizationInput& prepared, vt
   AddFieldValue(output, "RicciFlowHarmonicInterior", result.HarmonicInterior ? 1 : 0);
   AddFieldValue(output, "RicciFlowInvertedFaces", result.InvertedFaces);
   AddFieldValue(output, "RicciFlowCollapsedFaces", result.CollapsedFaces);
+  // Input point id of the tip put at the origin (long tubes closed at one end), or -1.
+  AddFieldValue(output, "RicciFlowCentrePoint",
+    result.CentreVertex >= 0
+      ? static_cast<double>(prepared.MeshToInputPoint[static_cast<size_t>(result.CentreVertex)])
+      : -1.0);
   AddFieldValue(output, "RicciFlowSeconds", result.Seconds);
   return true;
 }

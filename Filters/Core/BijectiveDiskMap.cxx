@@ -431,4 +431,210 @@ Status ComputeBijectiveDiskMap(const TriangleMesh& mesh, const std::vector<std::
   return Status::Success();
 }
 
+Status ComputeRadialAreaStart(const TriangleMesh& mesh, const std::vector<int>& exteriorLoop,
+  const Eigen::MatrixXd& UV, Eigen::MatrixXd* startUV, int bins, int* invertedFaces)
+{
+  const int nv = mesh.NumberOfVertices();
+  if (!startUV || UV.rows() != nv || UV.cols() != 2 || exteriorLoop.empty())
+  {
+    return Status(StatusCode::InvalidParameter, "radial area start: sizes do not match");
+  }
+  std::vector<char> onCircle(static_cast<size_t>(nv), 0);
+  for (int v : exteriorLoop)
+  {
+    if (v < 0 || v >= nv)
+    {
+      return Status(StatusCode::InvalidParameter, "radial area start: loop vertex out of range");
+    }
+    onCircle[static_cast<size_t>(v)] = 1;
+  }
+  const Eigen::VectorXd area = VertexAreas(mesh.V, mesh.F);
+  const double total = area.sum();
+  Eigen::VectorXd logRadius =
+    Eigen::VectorXd::Constant(nv, -std::numeric_limits<double>::infinity());
+  double lowest = 0.0;
+  int interior = 0;
+  for (int v = 0; v < nv; ++v)
+  {
+    const double r = UV.row(v).norm();
+    if (!(r <= 1.0 + 1e-9) || !std::isfinite(r))
+    {
+      return Status(StatusCode::InvalidParameter,
+        "radial area start: point " + std::to_string(v) + " is outside the unit disk");
+    }
+    if (!onCircle[static_cast<size_t>(v)])
+    {
+      ++interior;
+      if (r > 0.0)
+      {
+        logRadius(v) = std::min(0.0, std::log(r));
+        lowest = std::min(lowest, logRadius(v));
+      }
+    }
+  }
+  if (!(total > 0.0) || interior == 0)
+  {
+    return Status(StatusCode::InvalidParameter, "radial area start: no interior area");
+  }
+  const int m =
+    bins > 0 ? bins : std::max(16, static_cast<int>(std::sqrt(static_cast<double>(interior))));
+  const double width = std::max(-lowest, 1e-300) / m;
+  // Area of the points at the origin, then per bin of log |z|.
+  double atOrigin = 0.0;
+  std::vector<double> binArea(static_cast<size_t>(m), 0.0);
+  auto binOf = [&](double t)
+  { return std::min(m - 1, std::max(0, static_cast<int>((t - lowest) / width))); };
+  for (int v = 0; v < nv; ++v)
+  {
+    if (onCircle[static_cast<size_t>(v)])
+    {
+      continue;
+    }
+    if (std::isinf(logRadius(v)))
+    {
+      atOrigin += area(v);
+    }
+    else
+    {
+      binArea[static_cast<size_t>(binOf(logRadius(v)))] += area(v);
+    }
+  }
+  std::vector<double> below(static_cast<size_t>(m) + 1, atOrigin);
+  for (int b = 0; b < m; ++b)
+  {
+    below[static_cast<size_t>(b) + 1] =
+      below[static_cast<size_t>(b)] + binArea[static_cast<size_t>(b)];
+  }
+  Eigen::MatrixXd& S = *startUV;
+  S.resize(nv, 2);
+  for (int v = 0; v < nv; ++v)
+  {
+    if (onCircle[static_cast<size_t>(v)])
+    {
+      S.row(v) = UV.row(v) / UV.row(v).norm();
+      continue;
+    }
+    if (std::isinf(logRadius(v)))
+    {
+      S.row(v).setZero();
+      continue;
+    }
+    const int b = binOf(logRadius(v));
+    const double within = std::min(1.0, std::max(0.0, (logRadius(v) - lowest) / width - b));
+    const double inside = below[static_cast<size_t>(b)] + within * binArea[static_cast<size_t>(b)];
+    S.row(v) = UV.row(v) / UV.row(v).norm() * std::sqrt(inside / total);
+  }
+  if (invertedFaces)
+  {
+    *invertedFaces = static_cast<int>((SignedFaceAreas2D(S, mesh.F).array() <= 0.0).count());
+  }
+  return Status::Success();
+}
+
+double SmallestAreaRatio(
+  const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F)
+{
+  const Eigen::VectorXd a3 = FaceAreas(V, F);
+  const Eigen::VectorXd a2 = SignedFaceAreas2D(UV, F);
+  const double total3 = a3.sum(), total2 = a2.sum();
+  double smallest = std::numeric_limits<double>::infinity();
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  {
+    if (a3(f) > 0.0)
+    {
+      smallest = std::min(smallest, (a2(f) / total2) / (a3(f) / total3));
+    }
+  }
+  return smallest;
+}
+
+const char* TransportStartName(TransportStartKind kind)
+{
+  switch (kind)
+  {
+    case TransportStartKind::RadialAreaStart:
+      return "RadialAreaStart";
+    case TransportStartKind::BijectiveDiskMap:
+      return "BijectiveDiskMap";
+    default:
+      return "ConformalMap";
+  }
+}
+
+Status ComputeTransportStart(const TriangleMesh& mesh, const std::vector<std::vector<int>>& loops,
+  int exterior, const Eigen::MatrixXd& conformalUV, TransportStart* start)
+{
+  if (!start || exterior < 0 || exterior >= static_cast<int>(loops.size()) ||
+    conformalUV.rows() != mesh.NumberOfVertices() || conformalUV.cols() != 2)
+  {
+    return Status(StatusCode::InvalidParameter, "transport start: arguments do not fit the mesh");
+  }
+  *start = TransportStart();
+  start->UV = conformalUV;
+  start->CollapsedFaces = CountCollapsedFaces(conformalUV, mesh.F);
+  start->SmallestAreaRatio = SmallestAreaRatio(mesh.V, conformalUV, mesh.F);
+  std::vector<Eigen::Vector2d> bijectiveCenters;
+  if (start->CollapsedFaces == 0 && loops.size() == 1 && start->SmallestAreaRatio < 1e-24)
+  {
+    // The sites need no faces: faces the radial map turns over do not matter here.
+    Eigen::MatrixXd radial;
+    if (ComputeRadialAreaStart(mesh, loops[0], conformalUV, &radial).Ok())
+    {
+      start->UV = radial;
+      start->Kind = TransportStartKind::RadialAreaStart;
+    }
+  }
+  if (start->CollapsedFaces > 0 ||
+    (start->SmallestAreaRatio < 1e-24 && start->Kind == TransportStartKind::ConformalMap))
+  {
+    // The bijective map wants the exterior loop first, then the inner loops
+    // in input order (its hole centres come in that order).
+    std::vector<std::vector<int>> ordered = { loops[static_cast<size_t>(exterior)] };
+    for (size_t l = 0; l < loops.size(); ++l)
+    {
+      if (static_cast<int>(l) != exterior)
+      {
+        ordered.push_back(loops[l]);
+      }
+    }
+    const Status status =
+      ComputeBijectiveDiskMap(mesh, ordered, conformalUV, &start->UV, &bijectiveCenters);
+    if (!status.Ok())
+    {
+      return status;
+    }
+    start->Kind = TransportStartKind::BijectiveDiskMap;
+  }
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    if (static_cast<int>(l) == exterior)
+    {
+      continue;
+    }
+    Eigen::MatrixXd points(static_cast<Eigen::Index>(loops[l].size()), 2);
+    for (size_t k = 0; k < loops[l].size(); ++k)
+    {
+      points.row(static_cast<Eigen::Index>(k)) = start->UV.row(loops[l][k]);
+    }
+    Eigen::Vector2d center;
+    double radius = 0.0;
+    FitCircle(points, center, radius);
+    if (start->Kind == TransportStartKind::BijectiveDiskMap)
+    {
+      // The hole is a star-shaped polygon: its area sets the hole's mass.
+      double area = 0.0;
+      for (Eigen::Index k = 0; k < points.rows(); ++k)
+      {
+        const Eigen::Index next = (k + 1) % points.rows();
+        area += points(k, 0) * points(next, 1) - points(next, 0) * points(k, 1);
+      }
+      radius = std::sqrt(std::abs(0.5 * area) / 3.14159265358979323846);
+      center = bijectiveCenters[start->HoleCenters.size()];
+    }
+    start->HoleCenters.push_back(center);
+    start->HoleRadii.push_back(radius);
+  }
+  return Status::Success();
+}
+
 } // namespace omtparam

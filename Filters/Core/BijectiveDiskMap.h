@@ -89,6 +89,78 @@ Status ComputeBijectiveDiskMap(const TriangleMesh& mesh, const std::vector<std::
   const BijectiveDiskMapOptions& options = BijectiveDiskMapOptions(),
   BijectiveDiskMapStatistics* statistics = nullptr);
 
+/// Start for the transport from a disk map that shrinks exponentially towards
+/// the origin (the tip-centred conformal map of a long tube closed at one end,
+/// RicciFlowResult::CentreVertex): every point keeps its angle and goes to the
+/// radius F(|z|), F^2 being the share of the 3-D area (VertexAreas) inside
+/// |z|, piecewise linear in log |z| over `bins` equal bins. The sites then get
+/// cells of about their target size: from the conformal sites themselves
+/// (radii down to 1e-20 on colon_rectosigmoid) the transport cannot start.
+/// The exterior loop stays on the unit circle and F is increasing, so the
+/// points keep their order along every ray, but faces may turn over: an
+/// area-preserving map of a long tube makes its rings annuli thinner than the
+/// sagitta of a face's chord (colon_rectosigmoid: 7k of 86k faces). Only the
+/// points are used, as sites.
+///   mesh  #V by 3, #F by 3; one boundary loop, `exteriorLoop`
+///   UV  #V by 2 positions in the closed unit disk, exteriorLoop on the circle
+///   startUV  output #V by 2
+///   bins  0: the square root of the number of interior vertices
+///   invertedFaces  optional output: faces with non-positive area in startUV
+///   returns Ok, or InvalidParameter (sizes do not match, a point outside the disk)
+Status ComputeRadialAreaStart(const TriangleMesh& mesh, const std::vector<int>& exteriorLoop,
+  const Eigen::MatrixXd& UV, Eigen::MatrixXd* startUV, int bins = 0, int* invertedFaces = nullptr);
+
+/// Smallest ratio over the faces of (2-D area / total 2-D area) / (3-D area /
+/// total 3-D area), with signed 2-D areas; faces without 3-D area are skipped.
+/// Below about 1e-24 the transport cannot start from these sites
+/// (ComputeRadialAreaStart).
+///   V  #V by 3, UV  #V by 2, F  #F by 3
+double SmallestAreaRatio(
+  const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F);
+
+/// Where the transport's sites come from.
+enum class TransportStartKind
+{
+  /// The conformal map itself (the paper's sites).
+  ConformalMap,
+  /// ComputeRadialAreaStart of the conformal map: a disk (one loop) whose
+  /// conformal map has faces below 1e-24 of their area share (the tip-centred
+  /// map of a long closed tube); the measured floor of a map the transport
+  /// starts from is 8e-19 (amoeba_annulus).
+  RadialAreaStart,
+  /// ComputeBijectiveDiskMap with the conformal exterior: the conformal map
+  /// collapses faces (CountCollapsedFaces), or has faces below 1e-24 of their
+  /// area share and more than one loop.
+  BijectiveDiskMap
+};
+
+/// "ConformalMap", "RadialAreaStart" or "BijectiveDiskMap".
+const char* TransportStartName(TransportStartKind kind);
+
+/// The sites of the transport and the circles of the holes.
+struct TransportStart
+{
+  TransportStartKind Kind = TransportStartKind::ConformalMap;
+  /// #V by 2 site positions.
+  Eigen::MatrixXd UV;
+  /// One per inner loop in input order (the exterior skipped): circles fitted
+  /// to the loops (conformal and radial starts) or the virtual centres and the
+  /// radii of circles of the holes' polygon areas (bijective start).
+  std::vector<Eigen::Vector2d> HoleCenters;
+  std::vector<double> HoleRadii;
+  /// Of the conformal map: CountCollapsedFaces and SmallestAreaRatio.
+  int CollapsedFaces = 0;
+  double SmallestAreaRatio = 0.0;
+};
+
+/// Chooses and computes the sites for the transport from a conformal map
+/// (see TransportStartKind), as vtkOMTAreaPreserving and the benchmark do.
+///   mesh  validated poly-annulus, loops  boundary loops, exterior  index into loops
+///   conformalUV  #V by 2 circle-domain positions
+///   returns Ok, or the status of the bijective map
+Status ComputeTransportStart(const TriangleMesh& mesh, const std::vector<std::vector<int>>& loops,
+  int exterior, const Eigen::MatrixXd& conformalUV, TransportStart* start);
+
 /// Standard deviation over the faces of (2-D area / total 2-D area) /
 /// (3-D area / total 3-D area), with signed 2-D areas.
 ///   V  #V by 3, UV  #V by 2, F  #F by 3

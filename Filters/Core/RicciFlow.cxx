@@ -176,7 +176,20 @@ public:
   double CurvatureError() const { return (this->K - this->Target).cwiseAbs().maxCoeff(); }
   double Merit() const { return (this->K - this->Target).squaredNorm(); }
   void ComputeLengths();
-  Status Layout(SparseCholeskySolver& solver, Eigen::MatrixXd& X) const;
+  /// The cut that opens a flat cylinder (two straight boundary loops) into a
+  /// strip: the exterior loop's first half-edge points along +i, and a path of
+  /// faces from the inner loop to the exterior loop crosses the half-edges in
+  /// Crossing (+1 or -1: the multiple of i Period their edge vector gains).
+  struct StripCut
+  {
+    int UpHalfedge = -1;
+    double Period = 0.0;
+    std::vector<signed char> Crossing; // per half-edge
+  };
+  bool MakeStripCut(size_t inner, size_t exterior, StripCut& cut) const;
+  /// Least-squares layout of the current metric; with a cut, of the strip.
+  Status Layout(
+    SparseCholeskySolver& solver, Eigen::MatrixXd& X, const StripCut* cut = nullptr) const;
 
   double Length(int e, int i, int j) const
   {
@@ -205,6 +218,7 @@ public:
   int NV = 0, NE = 0, NH = 0;
   std::vector<double> Param; // inversive distance (CirclePacking) or l0 (VertexScaling)
   Eigen::VectorXd U;
+  Eigen::VectorXd U0;        // U of the input metric (U - U0: log of the length scale)
   std::vector<double> L;     // current edge lengths
   std::vector<double> Theta; // corner angle at the tail of each half-edge
   Eigen::VectorXd K;         // curvature (angle deficit / turning angle)
@@ -339,6 +353,7 @@ Status FlowSolver::Initialize(const std::vector<std::vector<int>>& loops)
       this->Param[static_cast<size_t>(e)] = (l * l - ri * ri - rj * rj) / (2.0 * ri * rj);
     }
   }
+  this->U0 = this->U;
   this->L.assign(static_cast<size_t>(this->NE), 0.0);
   this->Theta.assign(static_cast<size_t>(this->NH), 0.0);
   this->K = Eigen::VectorXd::Zero(this->NV);
@@ -857,7 +872,81 @@ double FlowSolver::IntrinsicRoundness() const
   return worst;
 }
 
-Status FlowSolver::Layout(SparseCholeskySolver& solver, Eigen::MatrixXd& X) const
+// The faces form a path from a face on the inner loop to a face on the
+// exterior loop (breadth-first over interior edges). Along it the angle
+// coordinate jumps by the period: +1 on the inner loop's boundary half-edge of
+// the first face (the inner loop runs along -i in the strip), -1 / +1 on the
+// two half-edges of every interior edge the path crosses, -1 on the exterior
+// boundary half-edge of the last face, so the sum round every face is 0.
+bool FlowSolver::MakeStripCut(size_t inner, size_t exterior, StripCut& cut) const
+{
+  const int nf = this->T.NumberOfFaces();
+  std::vector<int> parent(static_cast<size_t>(nf), -2); // half-edge we came through
+  std::vector<int> startHalfedge(static_cast<size_t>(nf), -1);
+  std::vector<int> exteriorHalfedge(static_cast<size_t>(nf), -1);
+  std::deque<int> queue;
+  for (int e : this->LoopEdges[inner])
+  {
+    const int h = this->T.EdgeHalfedgeOf(e);
+    const int f = IntrinsicTriangulation::Face(h);
+    if (parent[static_cast<size_t>(f)] == -2)
+    {
+      parent[static_cast<size_t>(f)] = -1;
+      startHalfedge[static_cast<size_t>(f)] = h;
+      queue.push_back(f);
+    }
+  }
+  for (int e : this->LoopEdges[exterior])
+  {
+    const int h = this->T.EdgeHalfedgeOf(e);
+    exteriorHalfedge[static_cast<size_t>(IntrinsicTriangulation::Face(h))] = h;
+  }
+  int last = -1;
+  while (!queue.empty() && last < 0)
+  {
+    const int f = queue.front();
+    queue.pop_front();
+    if (exteriorHalfedge[static_cast<size_t>(f)] >= 0)
+    {
+      last = f;
+      break;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      const int t = this->T.Twin(3 * f + c);
+      if (t >= 0 && parent[static_cast<size_t>(IntrinsicTriangulation::Face(t))] == -2)
+      {
+        parent[static_cast<size_t>(IntrinsicTriangulation::Face(t))] = 3 * f + c;
+        queue.push_back(IntrinsicTriangulation::Face(t));
+      }
+    }
+  }
+  if (last < 0)
+  {
+    return false;
+  }
+  cut.Crossing.assign(static_cast<size_t>(this->NH), 0);
+  cut.Crossing[static_cast<size_t>(exteriorHalfedge[static_cast<size_t>(last)])] = -1;
+  int f = last;
+  while (parent[static_cast<size_t>(f)] >= 0)
+  {
+    const int h = parent[static_cast<size_t>(f)];
+    cut.Crossing[static_cast<size_t>(h)] = -1;
+    cut.Crossing[static_cast<size_t>(this->T.Twin(h))] = 1;
+    f = IntrinsicTriangulation::Face(h);
+  }
+  cut.Crossing[static_cast<size_t>(startHalfedge[static_cast<size_t>(f)])] += 1;
+  cut.UpHalfedge = this->T.EdgeHalfedgeOf(this->LoopEdges[exterior].front());
+  cut.Period = 0.0;
+  for (int e : this->LoopEdges[exterior])
+  {
+    cut.Period += this->L[static_cast<size_t>(e)];
+  }
+  return true;
+}
+
+Status FlowSolver::Layout(
+  SparseCholeskySolver& solver, Eigen::MatrixXd& X, const StripCut* cut) const
 {
   const int nf = this->T.NumberOfFaces();
   // Direction (unit complex) of the first half-edge of every face, by a
@@ -901,6 +990,16 @@ Status FlowSolver::Layout(SparseCholeskySolver& solver, Eigen::MatrixXd& X) cons
       queue.push_back(g);
     }
   }
+  if (cut)
+  {
+    // Strip frame: the exterior loop runs along +i.
+    const Complex up = halfedgeDirection(cut->UpHalfedge);
+    const Complex r = Complex(0.0, 1.0) / up * std::abs(up);
+    for (Complex& d : dir)
+    {
+      d *= r;
+    }
+  }
   // Least squares: sum over half-edges h = (i -> j) of |x_j - x_i - v_h|^2.
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(static_cast<size_t>(2 * this->NH));
@@ -908,7 +1007,11 @@ Status FlowSolver::Layout(SparseCholeskySolver& solver, Eigen::MatrixXd& X) cons
   for (int h = 0; h < this->NH; ++h)
   {
     const double l = this->L[static_cast<size_t>(this->T.Edge(h))];
-    const Complex v = l * halfedgeDirection(h);
+    Complex v = l * halfedgeDirection(h);
+    if (cut)
+    {
+      v += Complex(0.0, cut->Period * cut->Crossing[static_cast<size_t>(h)]);
+    }
     // Uniform weights: the data are consistent up to the curvature residual,
     // and lengths can span many orders of magnitude (weights 1 / l^2 would make
     // the system hopelessly ill-conditioned).
@@ -1095,187 +1198,26 @@ Status SolveHarmonicInterior(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   return Status::Success();
 }
 
-} // namespace
-
-int CountCollapsedFaces(const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F)
+/// Counters of one or more flow runs (RunFlow adds to them).
+struct FlowCounters
 {
-  int count = 0;
-  const double eps = std::numeric_limits<double>::epsilon();
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-  {
-    const Eigen::Vector2d a = UV.row(F(f, 0)).transpose();
-    const Eigen::Vector2d b = UV.row(F(f, 1)).transpose();
-    const Eigen::Vector2d c = UV.row(F(f, 2)).transpose();
-    const Eigen::Vector2d u = b - a, v = c - a;
-    const double twiceArea = u.x() * v.y() - u.y() * v.x();
-    const double size = std::max({ a.norm(), b.norm(), c.norm() });
-    const double edge = std::max({ u.norm(), v.norm(), (c - b).norm() });
-    if (!(twiceArea > CollapseFactor * eps * size * edge))
-    {
-      ++count;
-    }
-  }
-  return count;
-}
+  int NewtonIterations = 0;
+  int Factorizations = 0;
+  int OuterIterations = 0;
+  double CurvatureError = 0.0;
+};
 
-const char* ConformalSchemeName(ConformalScheme scheme)
+/// Newton's method on the solver's current targets; with roundLoops, also the
+/// outer iterations of the inscribed-circle rule until every loop is round
+/// (RicciFlowOptions::RoundnessTolerance), otherwise the targets stay as they
+/// are. The solver must be initialised, its targets set and its triangulation
+/// evaluated; `cholesky` has the gauge pinned.
+///   progress  called with the fraction of this run done; false aborts
+Status RunFlow(FlowSolver& solver, const RicciFlowOptions& options, bool roundLoops,
+  SparseCholeskySolver& cholesky, FlowCounters& run,
+  const std::function<bool(double, const char*)>& progress)
 {
-  return scheme == ConformalScheme::CirclePacking ? "CirclePacking" : "VertexScaling";
-}
-
-void FitCircle(const Eigen::MatrixXd& P, Eigen::Vector2d& center, double& radius)
-{
-  const Eigen::Index n = P.rows();
-  const Eigen::Vector2d mean = P.leftCols(2).colwise().mean().transpose();
-  // Algebraic (Kasa) fit on centred points: x^2 + y^2 + D x + E y + F = 0.
-  Eigen::MatrixXd A(n, 3);
-  Eigen::VectorXd rhs(n);
-  double scale = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i)
-  {
-    scale = std::max(scale, (P.row(i).head(2).transpose() - mean).norm());
-  }
-  if (!(scale > 0.0))
-  {
-    center = mean;
-    radius = 0.0;
-    return;
-  }
-  for (Eigen::Index i = 0; i < n; ++i)
-  {
-    const Eigen::Vector2d q = (P.row(i).head(2).transpose() - mean) / scale;
-    A(i, 0) = q.x();
-    A(i, 1) = q.y();
-    A(i, 2) = 1.0;
-    rhs(i) = -q.squaredNorm();
-  }
-  const Eigen::Vector3d s = A.colPivHouseholderQr().solve(rhs);
-  Eigen::Vector2d c(-0.5 * s(0), -0.5 * s(1));
-  double r = std::sqrt(std::max(0.0, c.squaredNorm() - s(2)));
-  // Geometric refinement (Gauss-Newton on sum (|q - c| - r)^2).
-  for (int it = 0; it < 5; ++it)
-  {
-    Eigen::MatrixXd G(n, 3);
-    Eigen::VectorXd res(n);
-    for (Eigen::Index i = 0; i < n; ++i)
-    {
-      const Eigen::Vector2d q = (P.row(i).head(2).transpose() - mean) / scale;
-      const Eigen::Vector2d d = q - c;
-      const double dn = d.norm();
-      if (!(dn > 0.0))
-      {
-        G.row(i).setZero();
-        res(i) = 0.0;
-        continue;
-      }
-      G(i, 0) = -d.x() / dn;
-      G(i, 1) = -d.y() / dn;
-      G(i, 2) = -1.0;
-      res(i) = dn - r;
-    }
-    const Eigen::Vector3d step = G.colPivHouseholderQr().solve(-res);
-    c += step.head(2);
-    r += step(2);
-    if (step.norm() < 1e-15)
-    {
-      break;
-    }
-  }
-  center = mean + scale * c;
-  radius = scale * r;
-}
-
-double LoopRoundness(const Eigen::MatrixXd& UV, const std::vector<int>& loop)
-{
-  Eigen::MatrixXd P(static_cast<Eigen::Index>(loop.size()), 2);
-  for (size_t t = 0; t < loop.size(); ++t)
-  {
-    P.row(static_cast<Eigen::Index>(t)) = UV.row(loop[t]).head(2);
-  }
-  double radius;
-  const double r = LargestCircleDeviation(P, &radius);
-  return radius > 0.0 ? r / radius : std::numeric_limits<double>::infinity();
-}
-
-Status ComputeCircleDomainMap(const TriangleMesh& mesh,
-  const std::vector<std::vector<int>>& boundaryLoops, const RicciFlowOptions& options,
-  RicciFlowResult* result)
-{
-  const auto start = std::chrono::steady_clock::now();
-  auto seconds = [&start]()
-  { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  if (!result)
-  {
-    return Status(StatusCode::InvalidParameter, "ComputeCircleDomainMap: no result given");
-  }
-  *result = RicciFlowResult();
-  if (mesh.NumberOfVertices() < 3 || mesh.NumberOfFaces() < 1 || mesh.V.cols() < 2 ||
-    mesh.F.cols() != 3)
-  {
-    return Status(StatusCode::EmptyInput, "the mesh has no triangles");
-  }
-  if (boundaryLoops.empty())
-  {
-    return Status(StatusCode::NoBoundary,
-      "the surface has no boundary loop: cut it open (a poly-annulus needs one or more)");
-  }
-  if (!(options.CurvatureTolerance > 0.0) || !(options.RoundnessTolerance > 0.0) ||
-    options.MaximumNewtonIterations < 1 || options.MaximumOuterIterations < 0)
-  {
-    return Status(
-      StatusCode::InvalidParameter, "tolerances must be positive and iteration limits at least 1");
-  }
-  const int loopsCount = static_cast<int>(boundaryLoops.size());
-  int exterior = options.ExteriorLoop;
-  if (exterior < 0)
-  {
-    exterior = LongestBoundaryLoop(mesh.V, boundaryLoops);
-  }
-  if (exterior < 0 || exterior >= loopsCount)
-  {
-    return Status(StatusCode::InvalidParameter,
-      "exterior loop " + std::to_string(options.ExteriorLoop) + " does not exist (the mesh has " +
-        std::to_string(loopsCount) + " boundary loops)");
-  }
-  result->ExteriorLoop = exterior;
-  auto progress = [&options](double fraction, const char* phase)
-  { return !options.Progress || options.Progress(std::min(1.0, std::max(0.0, fraction)), phase); };
-
-  FlowSolver solver(mesh, options.Scheme);
-  Status status = solver.Initialize(boundaryLoops);
-  if (!status.Ok())
-  {
-    return status;
-  }
-  solver.LoopSign.assign(boundaryLoops.size(), -1.0);
-  solver.LoopSign[static_cast<size_t>(exterior)] = 1.0;
-  solver.FindEars(mesh);
-  // The loops without their ear apexes: the vertices on the circles.
-  std::vector<std::vector<int>> circleLoops(boundaryLoops.size());
-  for (size_t l = 0; l < boundaryLoops.size(); ++l)
-  {
-    for (size_t t : solver.CircleVertices(l))
-    {
-      circleLoops[l].push_back(boundaryLoops[l][t]);
-    }
-  }
-  for (const FlowSolver::Ear& ear : solver.Ears)
-  {
-    result->EarVertices.push_back(ear.Apex);
-  }
-  if (options.Scheme == ConformalScheme::VertexScaling)
-  {
-    solver.FlipToDelaunay();
-  }
-  if (!solver.Evaluate())
-  {
-    return Status(StatusCode::NumericalFailure, "invalid triangle after the initial edge flips");
-  }
-  {
-    Eigen::VectorXd rule;
-    solver.RuleTargets(rule);
-    solver.SetBoundaryTargets(rule);
-  }
+  Status status;
   // Outer iterations: x = boundary targets, G(x) = rule targets after Newton
   // converged for x. Anderson acceleration of this fixed-point iteration (the
   // plain iteration is slow, and on annuli it oscillates in the mode that
@@ -1283,8 +1225,6 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
   const int history = 6;
   std::vector<Eigen::VectorXd> historyX, historyG;
 
-  SparseCholeskySolver cholesky;
-  cholesky.SetPinned({ 0 });
   Eigen::SparseMatrix<double> H;
   const double tol = options.CurvatureTolerance;
   const double initialError = std::max(solver.CurvatureError(), 10.0 * tol);
@@ -1298,12 +1238,10 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
   bool converged = false;
   auto fill = [&]()
   {
-    result->NewtonIterations = newton;
-    result->Factorizations = factorizations;
-    result->OuterIterations = outer;
-    result->EdgeFlips = solver.Flips;
-    result->CurvatureError = error;
-    result->Seconds = seconds();
+    run.NewtonIterations += newton;
+    run.Factorizations += factorizations;
+    run.OuterIterations += outer;
+    run.CurvatureError = error;
   };
   while (true)
   {
@@ -1314,6 +1252,11 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
     {
       fill();
       return Status(StatusCode::Aborted, "aborted by the user");
+    }
+    if (error <= tol && !roundLoops)
+    {
+      converged = true;
+      break;
     }
     if (error <= tol)
     {
@@ -1505,6 +1448,353 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
         << "): raise the iteration limits";
     return Status(StatusCode::NotConverged, msg.str());
   }
+  return Status::Success();
+}
+
+/// Layout of a disk whose conformal map shrinks exponentially towards one
+/// point (a long tube closed at one end), without collapsing it in double
+/// precision: the star of that vertex (`tip`) is cut out, the annulus left is
+/// flattened by the flow into a cylinder (curvature 0 everywhere, both loops
+/// straight, so no outer iterations are needed), laid out as a strip of period
+/// P with the exterior loop along x = x_ext, and mapped by
+/// z = exp(2 pi (zeta - x_ext) / P), the tip going to 0. The exponential is
+/// conformal, the exterior loop lands on the unit circle and the tip's link
+/// on a circle round the origin, and every position keeps its relative
+/// precision however small it is.
+///   exteriorLoop  the disk's boundary loop (surface on its left)
+///   UV  #V by 2 positions, factor  #V conformal factors (log of the length
+///   scale of the map relative to the input)
+///   returns Ok, InvalidParameter when the tip's star does not leave an
+///   annulus without ears (the tip or its link on the boundary, a link vertex
+///   left with one face), or the flow's status
+Status TipCentredLayout(const TriangleMesh& mesh, const std::vector<int>& exteriorLoop, int tip,
+  const RicciFlowOptions& options, FlowCounters& run, int& flips, Eigen::MatrixXd& UV,
+  Eigen::VectorXd& factor, const std::function<bool(double, const char*)>& progress)
+{
+  const int nv = mesh.NumberOfVertices();
+  std::vector<int> index(static_cast<size_t>(nv), -1);
+  TriangleMesh punctured;
+  punctured.V.resize(nv - 1, mesh.V.cols());
+  for (int v = 0, next = 0; v < nv; ++v)
+  {
+    if (v != tip)
+    {
+      punctured.V.row(next) = mesh.V.row(v);
+      index[static_cast<size_t>(v)] = next++;
+    }
+  }
+  std::vector<int> kept;
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    if (mesh.F(f, 0) != tip && mesh.F(f, 1) != tip && mesh.F(f, 2) != tip)
+    {
+      kept.push_back(f);
+    }
+  }
+  punctured.F.resize(static_cast<Eigen::Index>(kept.size()), 3);
+  std::vector<int> faceCount(static_cast<size_t>(nv - 1), 0);
+  for (size_t k = 0; k < kept.size(); ++k)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int v = index[static_cast<size_t>(mesh.F(kept[k], c))];
+      punctured.F(static_cast<Eigen::Index>(k), c) = v;
+      ++faceCount[static_cast<size_t>(v)];
+    }
+  }
+  const MeshTopology topology(nv - 1, punctured.F);
+  const std::vector<std::vector<int>>& loops = topology.BoundaryLoops();
+  if (loops.size() != 2 || topology.NumberOfNonManifoldVertices() > 0)
+  {
+    return Status(StatusCode::InvalidParameter, "the tip's star does not leave an annulus");
+  }
+  const size_t exterior = std::find(loops[0].begin(), loops[0].end(),
+                            index[static_cast<size_t>(exteriorLoop[0])]) != loops[0].end()
+    ? 0
+    : 1;
+  for (const std::vector<int>& loop : loops)
+  {
+    for (int v : loop)
+    {
+      if (faceCount[static_cast<size_t>(v)] < 2)
+      {
+        // An ear cannot lie on a straight boundary with positive area.
+        return Status(StatusCode::InvalidParameter, "an ear on the cylinder's boundary");
+      }
+    }
+  }
+
+  FlowSolver solver(punctured, options.Scheme);
+  Status status = solver.Initialize(loops);
+  if (!status.Ok())
+  {
+    return status;
+  }
+  solver.LoopSign.assign(2, -1.0);
+  solver.LoopSign[exterior] = 1.0;
+  if (options.Scheme == ConformalScheme::VertexScaling)
+  {
+    solver.FlipToDelaunay();
+  }
+  if (!solver.Evaluate())
+  {
+    return Status(StatusCode::NumericalFailure, "invalid triangle after the initial edge flips");
+  }
+  // Targets: 0 everywhere (Initialize), i.e. flat inside, straight loops.
+  SparseCholeskySolver cholesky;
+  cholesky.SetPinned({ 0 });
+  status = RunFlow(solver, options, false, cholesky, run, progress);
+  flips += solver.Flips;
+  if (!status.Ok())
+  {
+    return status;
+  }
+  FlowSolver::StripCut cut;
+  if (!solver.MakeStripCut(1 - exterior, exterior, cut) || !(cut.Period > 0.0))
+  {
+    return Status(StatusCode::NumericalFailure, "no cut from the tip's link to the exterior loop");
+  }
+  Eigen::MatrixXd strip;
+  status = solver.Layout(cholesky, strip, &cut);
+  if (!status.Ok())
+  {
+    return status;
+  }
+  double xExterior = 0.0;
+  for (int v : loops[exterior])
+  {
+    xExterior += strip(v, 0);
+  }
+  xExterior /= static_cast<double>(loops[exterior].size());
+  const double scale = 2.0 * Pi / cut.Period;
+  UV.resize(nv, 2);
+  factor.resize(nv);
+  for (int v = 0; v < nv; ++v)
+  {
+    const int w = index[static_cast<size_t>(v)];
+    if (w < 0)
+    {
+      continue;
+    }
+    const Complex z = std::exp(scale * Complex(strip(w, 0) - xExterior, strip(w, 1)));
+    UV(v, 0) = z.real();
+    UV(v, 1) = z.imag();
+    factor(v) = solver.U(w) + std::log(scale) + scale * (strip(w, 0) - xExterior);
+  }
+  UV.row(tip).setZero();
+  // The tip has no scale of its own in the cylinder: the mean of its link's.
+  double sum = 0.0;
+  int count = 0;
+  for (int v = 0; v < nv; ++v)
+  {
+    const int w = index[static_cast<size_t>(v)];
+    if (w >= 0 && topology.VertexBoundaryLoop()(w) == static_cast<int>(1 - exterior))
+    {
+      sum += factor(v);
+      ++count;
+    }
+  }
+  factor(tip) = count > 0 ? sum / count : 0.0;
+  return UV.allFinite() && factor.allFinite()
+    ? Status::Success()
+    : Status(StatusCode::NumericalFailure, "non-finite cylinder layout");
+}
+
+} // namespace
+
+int CountCollapsedFaces(const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F)
+{
+  int count = 0;
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  {
+    const Eigen::Vector2d a = UV.row(F(f, 0)).transpose();
+    const Eigen::Vector2d b = UV.row(F(f, 1)).transpose();
+    const Eigen::Vector2d c = UV.row(F(f, 2)).transpose();
+    const Eigen::Vector2d u = b - a, v = c - a;
+    const double twiceArea = u.x() * v.y() - u.y() * v.x();
+    const double size = std::max({ a.norm(), b.norm(), c.norm() });
+    const double edge = std::max({ u.norm(), v.norm(), (c - b).norm() });
+    if (!(twiceArea > CollapseFactor * eps * size * edge))
+    {
+      ++count;
+    }
+  }
+  return count;
+}
+
+const char* ConformalSchemeName(ConformalScheme scheme)
+{
+  return scheme == ConformalScheme::CirclePacking ? "CirclePacking" : "VertexScaling";
+}
+
+void FitCircle(const Eigen::MatrixXd& P, Eigen::Vector2d& center, double& radius)
+{
+  const Eigen::Index n = P.rows();
+  const Eigen::Vector2d mean = P.leftCols(2).colwise().mean().transpose();
+  // Algebraic (Kasa) fit on centred points: x^2 + y^2 + D x + E y + F = 0.
+  Eigen::MatrixXd A(n, 3);
+  Eigen::VectorXd rhs(n);
+  double scale = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    scale = std::max(scale, (P.row(i).head(2).transpose() - mean).norm());
+  }
+  if (!(scale > 0.0))
+  {
+    center = mean;
+    radius = 0.0;
+    return;
+  }
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    const Eigen::Vector2d q = (P.row(i).head(2).transpose() - mean) / scale;
+    A(i, 0) = q.x();
+    A(i, 1) = q.y();
+    A(i, 2) = 1.0;
+    rhs(i) = -q.squaredNorm();
+  }
+  const Eigen::Vector3d s = A.colPivHouseholderQr().solve(rhs);
+  Eigen::Vector2d c(-0.5 * s(0), -0.5 * s(1));
+  double r = std::sqrt(std::max(0.0, c.squaredNorm() - s(2)));
+  // Geometric refinement (Gauss-Newton on sum (|q - c| - r)^2).
+  for (int it = 0; it < 5; ++it)
+  {
+    Eigen::MatrixXd G(n, 3);
+    Eigen::VectorXd res(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      const Eigen::Vector2d q = (P.row(i).head(2).transpose() - mean) / scale;
+      const Eigen::Vector2d d = q - c;
+      const double dn = d.norm();
+      if (!(dn > 0.0))
+      {
+        G.row(i).setZero();
+        res(i) = 0.0;
+        continue;
+      }
+      G(i, 0) = -d.x() / dn;
+      G(i, 1) = -d.y() / dn;
+      G(i, 2) = -1.0;
+      res(i) = dn - r;
+    }
+    const Eigen::Vector3d step = G.colPivHouseholderQr().solve(-res);
+    c += step.head(2);
+    r += step(2);
+    if (step.norm() < 1e-15)
+    {
+      break;
+    }
+  }
+  center = mean + scale * c;
+  radius = scale * r;
+}
+
+double LoopRoundness(const Eigen::MatrixXd& UV, const std::vector<int>& loop)
+{
+  Eigen::MatrixXd P(static_cast<Eigen::Index>(loop.size()), 2);
+  for (size_t t = 0; t < loop.size(); ++t)
+  {
+    P.row(static_cast<Eigen::Index>(t)) = UV.row(loop[t]).head(2);
+  }
+  double radius;
+  const double r = LargestCircleDeviation(P, &radius);
+  return radius > 0.0 ? r / radius : std::numeric_limits<double>::infinity();
+}
+
+Status ComputeCircleDomainMap(const TriangleMesh& mesh,
+  const std::vector<std::vector<int>>& boundaryLoops, const RicciFlowOptions& options,
+  RicciFlowResult* result)
+{
+  const auto start = std::chrono::steady_clock::now();
+  auto seconds = [&start]()
+  { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  if (!result)
+  {
+    return Status(StatusCode::InvalidParameter, "ComputeCircleDomainMap: no result given");
+  }
+  *result = RicciFlowResult();
+  if (mesh.NumberOfVertices() < 3 || mesh.NumberOfFaces() < 1 || mesh.V.cols() < 2 ||
+    mesh.F.cols() != 3)
+  {
+    return Status(StatusCode::EmptyInput, "the mesh has no triangles");
+  }
+  if (boundaryLoops.empty())
+  {
+    return Status(StatusCode::NoBoundary,
+      "the surface has no boundary loop: cut it open (a poly-annulus needs one or more)");
+  }
+  if (!(options.CurvatureTolerance > 0.0) || !(options.RoundnessTolerance > 0.0) ||
+    options.MaximumNewtonIterations < 1 || options.MaximumOuterIterations < 0)
+  {
+    return Status(
+      StatusCode::InvalidParameter, "tolerances must be positive and iteration limits at least 1");
+  }
+  const int loopsCount = static_cast<int>(boundaryLoops.size());
+  int exterior = options.ExteriorLoop;
+  if (exterior < 0)
+  {
+    exterior = LongestBoundaryLoop(mesh.V, boundaryLoops);
+  }
+  if (exterior < 0 || exterior >= loopsCount)
+  {
+    return Status(StatusCode::InvalidParameter,
+      "exterior loop " + std::to_string(options.ExteriorLoop) + " does not exist (the mesh has " +
+        std::to_string(loopsCount) + " boundary loops)");
+  }
+  result->ExteriorLoop = exterior;
+  auto progress = [&options](double fraction, const char* phase)
+  { return !options.Progress || options.Progress(std::min(1.0, std::max(0.0, fraction)), phase); };
+
+  FlowSolver solver(mesh, options.Scheme);
+  Status status = solver.Initialize(boundaryLoops);
+  if (!status.Ok())
+  {
+    return status;
+  }
+  solver.LoopSign.assign(boundaryLoops.size(), -1.0);
+  solver.LoopSign[static_cast<size_t>(exterior)] = 1.0;
+  solver.FindEars(mesh);
+  // The loops without their ear apexes: the vertices on the circles.
+  std::vector<std::vector<int>> circleLoops(boundaryLoops.size());
+  for (size_t l = 0; l < boundaryLoops.size(); ++l)
+  {
+    for (size_t t : solver.CircleVertices(l))
+    {
+      circleLoops[l].push_back(boundaryLoops[l][t]);
+    }
+  }
+  for (const FlowSolver::Ear& ear : solver.Ears)
+  {
+    result->EarVertices.push_back(ear.Apex);
+  }
+  if (options.Scheme == ConformalScheme::VertexScaling)
+  {
+    solver.FlipToDelaunay();
+  }
+  if (!solver.Evaluate())
+  {
+    return Status(StatusCode::NumericalFailure, "invalid triangle after the initial edge flips");
+  }
+  {
+    Eigen::VectorXd rule;
+    solver.RuleTargets(rule);
+    solver.SetBoundaryTargets(rule);
+  }
+  SparseCholeskySolver cholesky;
+  cholesky.SetPinned({ 0 });
+  FlowCounters run;
+  status = RunFlow(solver, options, true, cholesky, run, progress);
+  result->NewtonIterations = run.NewtonIterations;
+  result->Factorizations = run.Factorizations;
+  result->OuterIterations = run.OuterIterations;
+  result->EdgeFlips = solver.Flips;
+  result->CurvatureError = run.CurvatureError;
+  result->Seconds = seconds();
+  if (!status.Ok())
+  {
+    return status;
+  }
 
   if (!progress(0.92, "Layout"))
   {
@@ -1602,6 +1892,85 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
   const Eigen::VectorXd signedAreas = SignedFaceAreas2D(X, mesh.F);
   result->InvertedFaces = static_cast<int>((signedAreas.array() <= 0.0).count());
   result->CollapsedFaces = CountCollapsedFaces(X, mesh.F);
+  if (result->CollapsedFaces > 0 && loopsCount == 1)
+  {
+    // A long tube closed at one end: lay it out with its most shrunk vertex
+    // at the origin (TipCentredLayout), where positions keep their relative
+    // precision; kept if it collapses fewer faces.
+    const std::vector<bool> onLoop = LoopVertexFlags(mesh.NumberOfVertices(), boundaryLoops);
+    int tip = -1;
+    for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+    {
+      if (!onLoop[static_cast<size_t>(v)] &&
+        (tip < 0 || solver.U(v) - solver.U0(v) < solver.U(tip) - solver.U0(tip)))
+      {
+        tip = v;
+      }
+    }
+    Eigen::MatrixXd centred;
+    Eigen::VectorXd factor;
+    FlowCounters tipRun;
+    int flips = 0;
+    auto centre = [&](const RicciFlowOptions& flowOptions)
+    {
+      return TipCentredLayout(mesh, boundaryLoops[static_cast<size_t>(exterior)], tip, flowOptions,
+        tipRun, flips, centred, factor,
+        [&](double fraction, const char* phase)
+        { return progress(0.95 + 0.05 * fraction, phase); });
+    };
+    Status centredStatus(StatusCode::InvalidParameter, "no interior vertex");
+    if (tip >= 0)
+    {
+      centredStatus = centre(options);
+      if (!centredStatus.Ok() && centredStatus.Code != StatusCode::Aborted &&
+        options.Scheme != ConformalScheme::VertexScaling)
+      {
+        // The circle packing fails on some cylinders (bent closed tube of
+        // RicciFlow.LongClosedTubeIsCentredOnItsTip); vertex scaling converges.
+        RicciFlowOptions fallback = options;
+        fallback.Scheme = ConformalScheme::VertexScaling;
+        centredStatus = centre(fallback);
+      }
+    }
+    if (centredStatus.Code == StatusCode::Aborted)
+    {
+      return centredStatus;
+    }
+    if (centredStatus.Ok())
+    {
+      const int v = boundaryLoops[static_cast<size_t>(exterior)].front();
+      const Complex r = std::conj(Complex(centred(v, 0), centred(v, 1))) /
+        std::abs(Complex(centred(v, 0), centred(v, 1)));
+      for (Eigen::Index i = 0; i < centred.rows(); ++i)
+      {
+        const Complex z = Complex(centred(i, 0), centred(i, 1)) * r;
+        centred(i, 0) = z.real();
+        centred(i, 1) = z.imag();
+      }
+      const double centredRoundness =
+        LoopRoundness(centred, circleLoops[static_cast<size_t>(exterior)]);
+      for (int w : boundaryLoops[static_cast<size_t>(exterior)])
+      {
+        centred.row(w) /= centred.row(w).norm();
+      }
+      const int collapsed = CountCollapsedFaces(centred, mesh.F);
+      if (collapsed < result->CollapsedFaces)
+      {
+        result->UV = centred;
+        result->ConformalFactor = factor;
+        result->CentreVertex = tip;
+        result->HarmonicInterior = false;
+        result->Roundness = centredRoundness;
+        result->NewtonIterations += tipRun.NewtonIterations;
+        result->Factorizations += tipRun.Factorizations;
+        result->EdgeFlips += flips;
+        result->CurvatureError = std::max(result->CurvatureError, tipRun.CurvatureError);
+        result->InvertedFaces =
+          static_cast<int>((SignedFaceAreas2D(centred, mesh.F).array() <= 0.0).count());
+        result->CollapsedFaces = collapsed;
+      }
+    }
+  }
   result->Seconds = seconds();
   progress(1.0, "Done");
   return Status::Success();

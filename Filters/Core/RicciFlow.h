@@ -76,12 +76,22 @@
 //    exterior vertices are put exactly on the unit circle (a move no larger
 //    than the roundness).
 //
-// Known limit: a long tube closed at one end shrinks exponentially towards
-// its tip (the conformal modulus); once the conformal factor spans more than
-// about 35, faces near the tip are below what the layout resolves in double
-// precision (RicciFlowResult::CollapsedFaces > 0). The conformal map cannot be
-// bijective in doubles there; ComputeBijectiveDiskMap (BijectiveDiskMap.h) is
-// the bijective start for the OMT stage in that case.
+//  - Tip-centred layout. A long tube closed at one end shrinks exponentially
+//    towards its tip (the conformal modulus); once the conformal factor spans
+//    more than about 35, faces near the tip are below what a layout off the
+//    origin resolves in double precision (CountCollapsedFaces > 0), and no
+//    disk automorphism helps (the rings of the tube are nested round the tip:
+//    one that enlarges the tip's rings shrinks the open end's). On a disk
+//    (one loop) the flow then cuts out the star of the most shrunk vertex, flattens
+//    the annulus left into a cylinder (curvature 0 inside and on both loops),
+//    lays it out as a strip of period P and maps it by exp(2 pi zeta / P): the
+//    tip goes to the origin, the exterior loop to the unit circle, and every
+//    position keeps its relative precision however small
+//    (RicciFlowResult::CentreVertex; colon_rectosigmoid, radii down to 1e-20:
+//    22,485 inverted faces before, none now). The Möbius map is then fixed by
+//    the tip instead of the area centroid. Where faces still collapse (several
+//    loops), ComputeBijectiveDiskMap (BijectiveDiskMap.h) is the start for
+//    the OMT stage.
 #ifndef OMTParam_Core_RicciFlow_h
 #define OMTParam_Core_RicciFlow_h
 
@@ -161,6 +171,10 @@ struct RicciFlowResult
   /// passes through the other loop vertices; Roundness, HoleCenters and
   /// HoleRadii are measured on the loops without them.
   std::vector<int> EarVertices;
+  /// The vertex put at the origin by the tip-centred layout of a long tube
+  /// closed at one end (see the header comment), or -1: the Möbius map is then
+  /// fixed by that vertex instead of the area centroid.
+  int CentreVertex = -1;
   /// Whether the interior positions are the harmonic ones
   /// (RicciFlowOptions::HarmonicInterior); false: the flow's layout.
   bool HarmonicInterior = false;

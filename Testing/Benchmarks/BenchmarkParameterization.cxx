@@ -333,40 +333,22 @@ bool RunPipeline(const vtkParameterizationInput& prepared, const Options& option
   }
   ComputeDistortion(mesh.V, flow.UV, mesh.F, &conformal->Distortion);
   conformal->HasStatistics = true;
-  // As vtkOMTAreaPreserving: where the conformal map collapses faces below
-  // double precision, the transport starts from a bijective disk map with the
-  // same exterior loop, its holes sized by their polygons' areas.
-  Eigen::MatrixXd startUV = flow.UV;
-  std::vector<Eigen::Vector2d> holeCenters = flow.HoleCenters;
-  std::vector<double> holeRadii = flow.HoleRadii;
-  const int collapsed = CountCollapsedFaces(flow.UV, mesh.F);
-  if (collapsed > 0)
+  // As vtkOMTAreaPreserving: the sites from ComputeTransportStart.
+  TransportStart startMap;
   {
-    const auto bijectiveStart = std::chrono::steady_clock::now();
-    status = ComputeBijectiveDiskMap(mesh, loops, flow.UV, &startUV, &holeCenters);
-    phases->BijectiveStart = Since(bijectiveStart);
+    const auto startStart = std::chrono::steady_clock::now();
+    status = ComputeTransportStart(mesh, loops, flow.ExteriorLoop, flow.UV, &startMap);
+    phases->BijectiveStart = Since(startStart);
     if (!status.Ok())
     {
       ours->Seconds = Since(start);
-      ours->Note = "bijective start failed: " + status.Message;
+      ours->Note = "transport start failed: " + status.Message;
       return false;
     }
-    holeRadii.clear();
-    for (std::size_t l = 0; l < loops.size(); ++l)
-    {
-      if (static_cast<int>(l) == flow.ExteriorLoop)
-      {
-        continue;
-      }
-      double area = 0.0;
-      for (std::size_t k = 0; k < loops[l].size(); ++k)
-      {
-        const int a = loops[l][k], b = loops[l][(k + 1) % loops[l].size()];
-        area += startUV(a, 0) * startUV(b, 1) - startUV(b, 0) * startUV(a, 1);
-      }
-      holeRadii.push_back(std::sqrt(std::abs(0.5 * area) / 3.14159265358979323846));
-    }
   }
+  const Eigen::MatrixXd& startUV = startMap.UV;
+  const std::vector<Eigen::Vector2d>& holeCenters = startMap.HoleCenters;
+  const std::vector<double>& holeRadii = startMap.HoleRadii;
   AreaPreservingResult map;
   OMTOptions omtOptions;
   if (options.Trace)
@@ -397,10 +379,11 @@ bool RunPipeline(const vtkParameterizationInput& prepared, const Options& option
   ComputeDistortion(mesh.V, map.UV, mesh.F, &ours->Distortion);
   ours->HasStatistics = true;
   ours->Note = std::to_string(map.RefinementSteps) + " face-area refinement steps";
-  if (collapsed > 0)
+  if (startMap.Kind != TransportStartKind::ConformalMap)
   {
-    ours->Note += ", started from the bijective disk map (" + std::to_string(collapsed) +
-      " collapsed conformal faces)";
+    ours->Note += std::string(", sites from ") + TransportStartName(startMap.Kind) +
+      " (conformal map: " + std::to_string(startMap.CollapsedFaces) +
+      " collapsed faces, smallest area ratio " + Scientific(startMap.SmallestAreaRatio) + ")";
   }
   if (map.BiasCorrectionSkipped)
   {

@@ -34,35 +34,6 @@ std::vector<std::vector<int>> ExteriorFirst(const TriangleMesh& mesh)
   return loops;
 }
 
-/// A tube of radius 1 and length `height`, closed at its top by a fan: a disk
-/// whose conformal map shrinks like e^(-height) towards the cap.
-TriangleMesh MakeClosedTube(double height, int around)
-{
-  const int along = static_cast<int>(std::lround(height * around / (2.0 * 3.14159265358979)));
-  TriangleMesh mesh = MakeCylinder(1.0, height, around, along);
-  MeshTopology topology(mesh.NumberOfVertices(), mesh.F);
-  // The loop of the top ring (z = height).
-  std::vector<int> top;
-  for (const std::vector<int>& loop : topology.BoundaryLoops())
-  {
-    if (mesh.V(loop[0], 2) > 0.5 * height)
-    {
-      top = loop;
-    }
-  }
-  const int centre = mesh.NumberOfVertices();
-  mesh.V.conservativeResize(centre + 1, Eigen::NoChange);
-  mesh.V.row(centre) << 0.0, 0.0, height + 0.5;
-  const Eigen::Index faces = mesh.F.rows();
-  mesh.F.conservativeResize(faces + static_cast<Eigen::Index>(top.size()), Eigen::NoChange);
-  for (size_t t = 0; t < top.size(); ++t)
-  {
-    // The loop runs a -> b with the tube on its left: the cap is on its right.
-    mesh.F.row(faces + static_cast<Eigen::Index>(t)) << top[(t + 1) % top.size()], top[t], centre;
-  }
-  return mesh;
-}
-
 // The contract of every bijective map.
 void CheckBijective(const TriangleMesh& mesh, const std::vector<std::vector<int>>& loops,
   const Eigen::MatrixXd& UV, const std::vector<Eigen::Vector2d>& centers)
@@ -126,7 +97,8 @@ TEST(BijectiveDiskMap, LongClosedTubeHasNoCollapsedFace)
   flowOptions.ExteriorLoop = 0;
   RicciFlowResult flow;
   ASSERT_TRUE(ComputeCircleDomainMap(mesh, loops, flowOptions, &flow).Ok());
-  EXPECT_GT(flow.CollapsedFaces, 0) << "the conformal map was expected to collapse faces";
+  // The flow itself avoids the collapse by centring the tip (see
+  // RicciFlow.LongClosedTubeIsCentredOnItsTip); its exterior loop is the start.
 
   const std::vector<const Eigen::MatrixXd*> exteriors = { &flow.UV, nullptr };
   for (const Eigen::MatrixXd* exteriorUV : exteriors)

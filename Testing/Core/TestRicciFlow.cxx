@@ -164,6 +164,55 @@ TEST(RicciFlow, CylinderMapsToAnnulusOfKnownModulus)
   }
 }
 
+// A tube 40 radii long closed at one end shrinks like e^-40 towards its cap,
+// beyond what a layout off the origin resolves in doubles. The flow lays it out
+// with the apex at the origin instead: the open cylinder is flat already, so
+// ring z = z_k goes exactly to the circle of radius e^(-2 pi z_k / P) (P the
+// perimeter of the ring polygon). Bent, so that no symmetry helps, it still
+// has no collapsed face.
+TEST(RicciFlow, LongClosedTubeIsCentredOnItsTip)
+{
+  const double height = 40.0;
+  const int around = 24;
+  const TriangleMesh straight = MakeClosedTube(height, around);
+  const int apex = straight.NumberOfVertices() - 1;
+  const int rings = (straight.NumberOfVertices() - 1) / around;
+  const double perimeter = around * 2.0 * std::sin(3.14159265358979 / around);
+  TriangleMesh bent = straight;
+  for (Eigen::Index i = 0; i < bent.V.rows(); ++i)
+  {
+    bent.V(i, 0) += bent.V(i, 2) * bent.V(i, 2) / 40.0;
+  }
+  for (ConformalScheme scheme : Schemes)
+  {
+    SCOPED_TRACE(ConformalSchemeName(scheme));
+    const RicciFlowResult result = MapAndCheck(straight, scheme);
+    EXPECT_EQ(result.CollapsedFaces, 0);
+    EXPECT_EQ(result.CentreVertex, apex);
+    EXPECT_EQ(result.UV.row(apex).norm(), 0.0);
+    double worstLogRadius = 0.0;
+    for (int k = 0; k < rings; ++k)
+    {
+      const double z = straight.V(k * around, 2);
+      const double expected = std::exp(-2.0 * 3.14159265358979 * z / perimeter);
+      for (int j = 0; j < around; ++j)
+      {
+        const double r = result.UV.row(k * around + j).norm();
+        worstLogRadius = std::max(worstLogRadius, std::fabs(std::log(r / expected)));
+      }
+    }
+    // Radii down to e^-40 = 4e-18, each to its own relative precision.
+    EXPECT_LT(worstLogRadius, 1e-6);
+    std::cout << ConformalSchemeName(scheme) << ": smallest ring radius "
+              << result.UV.row((rings - 1) * around).norm() << ", largest |log r / r_exact| "
+              << worstLogRadius << "\n";
+
+    const RicciFlowResult curved = MapAndCheck(bent, scheme);
+    EXPECT_EQ(curved.CollapsedFaces, 0);
+    EXPECT_EQ(curved.CentreVertex, apex);
+  }
+}
+
 // A planar circle domain is its own circle domain: the map is a Mobius
 // transformation of the unit disk.
 TEST(RicciFlow, PlanarCircleDomainMapsToItselfUpToMobius)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "SyntheticMeshes.h"
 
+#include "MeshTopology.h"
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
@@ -355,6 +357,33 @@ TriangleMesh MakeCylinder(double radius, double height, int around, int along)
   FaceList faces;
   AddGridFaces(faces, along + 1, around, true, false, true);
   mesh.F = faces.ToMatrix();
+  return mesh;
+}
+
+TriangleMesh MakeClosedTube(double height, int around)
+{
+  const int along = static_cast<int>(std::lround(height * around / (2.0 * 3.14159265358979)));
+  TriangleMesh mesh = MakeCylinder(1.0, height, around, along);
+  MeshTopology topology(mesh.NumberOfVertices(), mesh.F);
+  // The loop of the top ring (z = height).
+  std::vector<int> top;
+  for (const std::vector<int>& loop : topology.BoundaryLoops())
+  {
+    if (mesh.V(loop[0], 2) > 0.5 * height)
+    {
+      top = loop;
+    }
+  }
+  const int centre = mesh.NumberOfVertices();
+  mesh.V.conservativeResize(centre + 1, Eigen::NoChange);
+  mesh.V.row(centre) << 0.0, 0.0, height + 0.5;
+  const Eigen::Index faces = mesh.F.rows();
+  mesh.F.conservativeResize(faces + static_cast<Eigen::Index>(top.size()), Eigen::NoChange);
+  for (size_t t = 0; t < top.size(); ++t)
+  {
+    // The loop runs a -> b with the tube on its left: the cap is on its right.
+    mesh.F.row(faces + static_cast<Eigen::Index>(t)) << top[(t + 1) % top.size()], top[t], centre;
+  }
   return mesh;
 }
 

@@ -60,6 +60,12 @@ TriangleMesh MakeSquareGrid(int nx, int ny);
 ///   returns (along+1) around vertices (ring i, angle j at i around + j), 2 around along faces
 TriangleMesh MakeCylinder(double radius, double height, int around, int along);
 
+/// Tube of radius 1 and length `height` (MakeCylinder, about square faces with
+/// `around` vertices per ring), closed at its top by a fan round the apex
+/// (0, 0, height + 0.5): a disk whose conformal map shrinks like e^(-height)
+/// towards the cap. The open ring z = 0 is the boundary.
+TriangleMesh MakeClosedTube(double height, int around);
+
 /// Closed icosphere: icosahedron subdivided `subdivisions` times, projected to the sphere.
 ///   returns 10 4^s + 2 vertices, 20 4^s faces, normals outward
 TriangleMesh MakeIcosphere(int subdivisions, double radius = 1.0);

@@ -36,8 +36,8 @@ const std::map<std::string, std::string>& KnownDefects()
       "std 0.054, max 2.6 (targets 0.04 and 2), and the hole, 3e-6 of a mean face as the "
       "conformal map sizes it, ends with negative area (overlapping faces round it)" },
     { "colon_rectosigmoid_gca00060.vtp",
-      "the conformal map collapses faces below double precision (tube closed at one end); from "
-      "the bijective disk map the OMT line search fails at step 0 (near-coincident sites)" },
+      "a tube closed at one end: from the radial area start the transport converges, but the "
+      "centroid map of its thin ring-shaped cells turns ~1.4k faces over (std ~20)" },
   };
   return defects;
 }

@@ -28,11 +28,9 @@ using omtparam_testing::FieldValue;
 /// meshes are reported as skipped, never as passing.
 const std::map<std::string, std::string>& KnownDefects()
 {
-  static const std::map<std::string, std::string> defects = {
-    { "colon_rectosigmoid_gca00060.vtp",
-      "a tube closed at one end: the conformal factor spans ~46 (scale 1e-20), below double "
-      "precision, so ~22k faces collapse" },
-  };
+  // Empty since colon_rectosigmoid's tip is laid out at the origin
+  // (RicciFlowResult::CentreVertex): no real mesh collapses a face any more.
+  static const std::map<std::string, std::string> defects = {};
   return defects;
 }
 
