@@ -478,12 +478,14 @@ Status ComputeRadialAreaStart(const TriangleMesh& mesh, const std::vector<int>& 
   }
   const int m =
     bins > 0 ? bins : std::max(16, static_cast<int>(std::sqrt(static_cast<double>(interior))));
+  // Every point's area is spread evenly over a window of log |z| of this width
+  // round its own value; the area inside a point is then the areas below its
+  // window, half its own and its neighbours' shares within the window. Points
+  // at one radius get one radius (no ordering noise), and a point's share
+  // grows continuously and never decreases with its radius.
   const double width = std::max(-lowest, 1e-300) / m;
-  // Area of the points at the origin, then per bin of log |z|.
   double atOrigin = 0.0;
-  std::vector<double> binArea(static_cast<size_t>(m), 0.0);
-  auto binOf = [&](double t)
-  { return std::min(m - 1, std::max(0, static_cast<int>((t - lowest) / width))); };
+  std::vector<std::pair<double, double>> sorted; // (log |z|, area)
   for (int v = 0; v < nv; ++v)
   {
     if (onCircle[static_cast<size_t>(v)])
@@ -496,14 +498,17 @@ Status ComputeRadialAreaStart(const TriangleMesh& mesh, const std::vector<int>& 
     }
     else
     {
-      binArea[static_cast<size_t>(binOf(logRadius(v)))] += area(v);
+      sorted.emplace_back(logRadius(v), area(v));
     }
   }
-  std::vector<double> below(static_cast<size_t>(m) + 1, atOrigin);
-  for (int b = 0; b < m; ++b)
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<double> logs(sorted.size()), prefixArea(sorted.size() + 1, 0.0),
+    prefixMoment(sorted.size() + 1, 0.0);
+  for (size_t k = 0; k < sorted.size(); ++k)
   {
-    below[static_cast<size_t>(b) + 1] =
-      below[static_cast<size_t>(b)] + binArea[static_cast<size_t>(b)];
+    logs[k] = sorted[k].first;
+    prefixArea[k + 1] = prefixArea[k] + sorted[k].second;
+    prefixMoment[k + 1] = prefixMoment[k] + sorted[k].second * sorted[k].first;
   }
   Eigen::MatrixXd& S = *startUV;
   S.resize(nv, 2);
@@ -519,10 +524,17 @@ Status ComputeRadialAreaStart(const TriangleMesh& mesh, const std::vector<int>& 
       S.row(v).setZero();
       continue;
     }
-    const int b = binOf(logRadius(v));
-    const double within = std::min(1.0, std::max(0.0, (logRadius(v) - lowest) / width - b));
-    const double inside = below[static_cast<size_t>(b)] + within * binArea[static_cast<size_t>(b)];
-    S.row(v) = UV.row(v) / UV.row(v).norm() * std::sqrt(inside / total);
+    const double t = logRadius(v);
+    const size_t a = static_cast<size_t>(
+      std::lower_bound(logs.begin(), logs.end(), t - 0.5 * width) - logs.begin());
+    const size_t b = static_cast<size_t>(
+      std::upper_bound(logs.begin(), logs.end(), t + 0.5 * width) - logs.begin());
+    // Sum over the window of area * (t - t_u + width / 2) / width.
+    const double window =
+      ((t + 0.5 * width) * (prefixArea[b] - prefixArea[a]) - (prefixMoment[b] - prefixMoment[a])) /
+      width;
+    const double inside = atOrigin + prefixArea[a] + std::max(0.0, window);
+    S.row(v) = UV.row(v) / UV.row(v).norm() * std::sqrt(std::min(1.0, inside / total));
   }
   if (invertedFaces)
   {

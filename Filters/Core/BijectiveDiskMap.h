@@ -93,7 +93,8 @@ Status ComputeBijectiveDiskMap(const TriangleMesh& mesh, const std::vector<std::
 /// the origin (the tip-centred conformal map of a long tube closed at one end,
 /// RicciFlowResult::CentreVertex): every point keeps its angle and goes to the
 /// radius F(|z|), F^2 being the share of the 3-D area (VertexAreas) inside
-/// |z|, piecewise linear in log |z| over `bins` equal bins. The sites then get
+/// |z|, every point's area spread evenly over a window of log |z| of width
+/// (range of log |z|) / bins round its own value. The sites then get
 /// cells of about their target size: from the conformal sites themselves
 /// (radii down to 1e-20 on colon_rectosigmoid) the transport cannot start.
 /// The exterior loop stays on the unit circle and F is increasing, so the
@@ -104,7 +105,7 @@ Status ComputeBijectiveDiskMap(const TriangleMesh& mesh, const std::vector<std::
 ///   mesh  #V by 3, #F by 3; one boundary loop, `exteriorLoop`
 ///   UV  #V by 2 positions in the closed unit disk, exteriorLoop on the circle
 ///   startUV  output #V by 2
-///   bins  0: the square root of the number of interior vertices
+///   bins  0: the square root of the number of interior points
 ///   invertedFaces  optional output: faces with non-positive area in startUV
 ///   returns Ok, or InvalidParameter (sizes do not match, a point outside the disk)
 Status ComputeRadialAreaStart(const TriangleMesh& mesh, const std::vector<int>& exteriorLoop,

@@ -3,6 +3,7 @@
 // and area reweighting) on meshes whose conformal map is strongly distorted:
 // nothing inverted or collapsed, the exterior exactly on the unit circle, the
 // holes strictly inside and star-shaped around their centres.
+#include "AreaPreservingMap.h"
 #include "BijectiveDiskMap.h"
 #include "MeshTopology.h"
 #include "RicciFlow.h"
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -127,6 +129,63 @@ TEST(BijectiveDiskMap, LongClosedTubeHasNoCollapsedFace)
       }
     }
   }
+}
+
+// The tip-centred conformal map of a tube 40 radii long closed at one end has
+// sites down to radius 4e-18: the transport cannot start there. The radial
+// area start puts ring k at the radius whose disk share is the 3-D area share
+// beyond it, and the transport converges from it.
+TEST(BijectiveDiskMap, RadialAreaStartLetsTheTransportStartOnALongClosedTube)
+{
+  const int around = 24;
+  const TriangleMesh mesh = MakeClosedTube(40.0, around);
+  const std::vector<std::vector<int>> loops = ExteriorFirst(mesh);
+  RicciFlowOptions flowOptions;
+  flowOptions.ExteriorLoop = 0;
+  RicciFlowResult flow;
+  ASSERT_TRUE(ComputeCircleDomainMap(mesh, loops, flowOptions, &flow).Ok());
+  ASSERT_GE(flow.CentreVertex, 0);
+
+  TransportStart start;
+  ASSERT_TRUE(ComputeTransportStart(mesh, loops, 0, flow.UV, &start).Ok());
+  EXPECT_EQ(start.Kind, TransportStartKind::RadialAreaStart);
+  EXPECT_EQ(start.CollapsedFaces, 0);
+  EXPECT_LT(start.SmallestAreaRatio, 1e-24);
+
+  // Ring k (vertices k around .. k around + around - 1, at height z_k): the
+  // share of the 3-D area of the vertices above it plus half its own.
+  const Eigen::VectorXd area = VertexAreas(mesh.V, mesh.F);
+  const int rings = (mesh.NumberOfVertices() - 1) / around;
+  double above = area(mesh.NumberOfVertices() - 1), worst = 0.0, worstBody = 0.0;
+  for (int k = rings - 1; k > 0; --k)
+  {
+    const double ring = area.segment(k * around, around).sum();
+    const double expected = std::sqrt((above + 0.5 * ring) / area.sum());
+    above += ring;
+    for (int j = 0; j < around; ++j)
+    {
+      const double error = std::fabs(start.UV.row(k * around + j).norm() / expected - 1.0);
+      worst = std::max(worst, error);
+      worstBody = k > 1 && k < rings - 2 ? std::max(worstBody, error) : worstBody;
+    }
+  }
+  std::cout << "largest relative radius error of the radial start " << worst << ", " << worstBody
+            << " without the rings at the ends\n";
+  // Exact where the area per unit log |z| is uniform over the window; the two
+  // rings next to the cap, and the one next to the open loop (whose points stay
+  // on the circle), have no neighbours on one side of theirs.
+  EXPECT_LT(worstBody, 1e-9);
+  EXPECT_LT(worst, 0.05);
+
+  OMTOptions omt;
+  AreaPreservingResult fromConformal, fromRadial;
+  EXPECT_FALSE(ComputeAreaPreservingMap(
+    mesh, flow.UV, loops, 0, {}, {}, Eigen::VectorXd(), {}, omt, &fromConformal, false, 0)
+                 .Ok());
+  const Status status = ComputeAreaPreservingMap(
+    mesh, start.UV, loops, 0, {}, {}, Eigen::VectorXd(), {}, omt, &fromRadial, false, 0);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  EXPECT_LE(fromRadial.MaxRelativeAreaError, omt.Tolerance);
 }
 
 // A colon-like tube open at both ends (an annulus): the hole closed by its

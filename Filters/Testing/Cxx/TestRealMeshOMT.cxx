@@ -37,7 +37,7 @@ const std::map<std::string, std::string>& KnownDefects()
       "conformal map sizes it, ends with negative area (overlapping faces round it)" },
     { "colon_rectosigmoid_gca00060.vtp",
       "a tube closed at one end: from the radial area start the transport converges, but the "
-      "centroid map of its thin ring-shaped cells turns ~1.4k faces over (std ~20)" },
+      "centroid map of its thin ring-shaped cells turns ~1.4k faces over (std ~26)" },
   };
   return defects;
 }
