@@ -73,7 +73,10 @@ public:
   ///@{
   /**
    * Factor on the share of the disk every hole takes, relative to its share
-   * in the circle domain. Default 1.
+   * in the circle domain. Default 1. A hole whose circle-domain share is
+   * below a tenth of the share of as many average vertices as its loop has
+   * (a long tube's far end) starts from that floor instead (field data
+   * EnlargedHoles counts them): smaller, the faces round it overlap.
    */
   vtkSetClampMacro(HoleAreaScale, double, 1e-6, 1e6);
   vtkGetMacro(HoleAreaScale, double);

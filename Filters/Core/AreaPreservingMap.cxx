@@ -368,6 +368,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
       gaps(k) = std::min((UV.row(k) - UV.row(before)).norm(), (UV.row(k) - UV.row(after)).norm());
     }
     const std::size_t offDiagonal = triplets.size();
+    std::vector<double> hold(static_cast<std::size_t>(nv), 1.0);
     bool improved = false;
     for (int attempt = 0; attempt < 12 && !improved; ++attempt)
     {
@@ -410,23 +411,61 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
       for (int halving = 0; halving < 6 && !improved; ++halving)
       {
         const double fraction = std::ldexp(1.0, -halving);
-        Eigen::MatrixXd trial = UV;
-        for (int k = 0; k < nv; ++k)
+        // Vertices whose move would fold a face (or leave the disk) are held
+        // back, each by its own factor, while the rest of the step goes on:
+        // one near-fold used to block the whole step at every length and
+        // damping (colon_descending: sum r^2 106 -> 65 refused for one face).
+        std::fill(hold.begin(), hold.end(), 1.0);
+        Eigen::MatrixXd trial;
+        for (int pass = 0; pass < 8; ++pass)
         {
-          if (onCircle[k] && !slideExteriorLoop)
+          trial = UV;
+          for (int k = 0; k < nv; ++k)
           {
-            continue;
+            const double factor = fraction * hold[static_cast<std::size_t>(k)];
+            if (onCircle[k] && !slideExteriorLoop)
+            {
+              continue;
+            }
+            if (onCircle[k])
+            {
+              const double limit = 0.25 * gaps(k);
+              trial.row(k) += std::clamp(factor * dx(column[k]), -limit, limit) * tangent.row(k);
+              trial.row(k) /= trial.row(k).norm();
+            }
+            else
+            {
+              trial(k, 0) += factor * dx(column[k]);
+              trial(k, 1) += factor * dx(column[k] + 1);
+            }
           }
-          if (onCircle[k])
+          const Eigen::VectorXd trialAreas = SignedFaceAreas2D(trial, F);
+          bool held = false;
+          for (Eigen::Index f = 0; f < m; ++f)
           {
-            const double limit = 0.25 * gaps(k);
-            trial.row(k) += std::clamp(fraction * dx(column[k]), -limit, limit) * tangent.row(k);
-            trial.row(k) /= trial.row(k).norm();
+            if (trialAreas(f) <= 0.0 && areas(f) > 0.0)
+            {
+              for (int c = 0; c < 3; ++c)
+              {
+                hold[static_cast<std::size_t>(F(f, c))] *= 0.25;
+              }
+              held = true;
+            }
           }
-          else
+          for (int k = 0; k < nv; ++k)
           {
-            trial(k, 0) += fraction * dx(column[k]);
-            trial(k, 1) += fraction * dx(column[k] + 1);
+            const double r = trial.row(k).norm();
+            if (!(r <= 1.0 + 1e-9) && UV.row(k).norm() <= 1.0 + 1e-9)
+            {
+              hold[static_cast<std::size_t>(k)] *= 0.25;
+              held = true;
+            }
+          }
+          // Only on an embedding: with inverted faces the held steps untangle
+          // less (amoeba_annulus ended with 2 inverted faces instead of 0).
+          if (!held || nonPositive > 0)
+          {
+            break;
           }
         }
         int trialNonPositive = 0;
@@ -746,14 +785,30 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
   }
   double holeTotal = 0.0;
   std::vector<double> nu(static_cast<std::size_t>(numberOfHoles));
+  std::vector<std::size_t> holeLoopSize;
+  for (int l = 0; l < numberOfLoops; ++l)
+  {
+    if (l != exteriorLoop)
+    {
+      holeLoopSize.push_back(loops[l].size());
+    }
+  }
+  result->EnlargedHoles = 0;
   for (int h = 0; h < numberOfHoles; ++h)
   {
-    nu[h] = Pi * holeRadii[h] * holeRadii[h] * (holeScales.empty() ? 1.0 : holeScales[h]);
-    if (!(nu[h] > 0.0) || !std::isfinite(nu[h]))
+    if (!(holeRadii[h] > 0.0) || !std::isfinite(holeRadii[h]))
     {
       return Status(StatusCode::InvalidParameter,
         "Area-preserving map: hole " + std::to_string(h) + " has no positive radius");
     }
+    const double floor = HoleAreaFloor * static_cast<double>(holeLoopSize[h]) * Pi / nv;
+    nu[h] = Pi * holeRadii[h] * holeRadii[h];
+    if (nu[h] < floor)
+    {
+      nu[h] = floor;
+      ++result->EnlargedHoles;
+    }
+    nu[h] *= holeScales.empty() ? 1.0 : holeScales[h];
     holeTotal += nu[h];
   }
   const double b = 1.0;
@@ -958,6 +1013,27 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     // hand_disk 0.027 -> 0.021, the other meshes equal or lower.
     steps += RefineFaceAreas(
       mesh3d.F, faceTargets, circle, true, holes, holeTargets, faceAreaRefinementSteps, uv);
+    // More passes while some face is still over 1.8 times its target, none
+    // is inverted (then more passes do not help: colon_rectosigmoid) and the
+    // passes still move: measured (10 steps per pass) max area ratio
+    // colon_descending 2.32 -> 1.39, amoeba_annulus 2.38 -> 1.45; on the
+    // other real meshes the largest ratio is below 1.8 by then, so they pay
+    // nothing (at 1.5 hand_disk took one more pass: 121 -> 241 s).
+    const auto needsMore = [&]()
+    {
+      const Eigen::ArrayXd ratio = SignedFaceAreas2D(uv, mesh3d.F).array() / faceTargets.array();
+      return ratio.minCoeff() > 0.0 && ratio.maxCoeff() > 1.8;
+    };
+    for (int extra = 0; extra < 4 && faceAreaRefinementSteps > 0 && needsMore(); ++extra)
+    {
+      const int more = RefineFaceAreas(
+        mesh3d.F, faceTargets, circle, true, holes, holeTargets, faceAreaRefinementSteps, uv);
+      steps += more;
+      if (more == 0)
+      {
+        break;
+      }
+    }
     return steps;
   };
   result->RefinementSteps = refine(result->UV);

@@ -11,7 +11,14 @@
 // normalises the total to pi. The holes are not part of the surface, so no
 // 3-D area can tell their size; the circle domain is the only intrinsic
 // reference, and keeping it leaves the hole sizes exactly where the user sets
-// them with the scales (scale 2 = twice the conformal hole area).
+// them with the scales (scale 2 = twice the conformal hole area). One floor:
+// nu_i is at least HoleAreaFloor * (vertices of the loop) * pi / #V, a tenth
+// of the disk share of as many average vertices as the loop has. The
+// conformal map of a long open tube shrinks its far end far below that
+// (colon_descending: 1.4e-8 of it), and a hole that small cannot be enclosed
+// by the faces round it without overlaps (it ended with negative area); the
+// smallest hole of the other real meshes is 0.27 of it (lion_face_5holes),
+// so the floor changes nothing there (AreaPreservingResult::EnlargedHoles).
 //
 // Map. Interior vertices go to the centroids of their cells (paper). Exterior
 // boundary vertices go to the midpoint of the arc of the unit circle that
@@ -55,6 +62,8 @@ struct AreaPreservingResult
   double HoleMassScale = 1.0;   // b
   /// Target areas of the cells: #V vertex cells then one per hole.
   Eigen::VectorXd TargetAreas;
+  /// Holes whose conformal share was raised to the floor (header comment).
+  int EnlargedHoles = 0;
   /// Area enclosed by each inner loop in UV, in input order with the exterior loop skipped.
   std::vector<double> HoleAreas;
   /// Newton steps, final max relative cell-area error and seconds of the OMT
@@ -72,6 +81,9 @@ struct AreaPreservingResult
   /// Seconds of the whole map (targets, solve, placement, statistics).
   double Seconds = 0.0;
 };
+
+/// Smallest hole share, in units of (loop vertices) * pi / #V (header comment).
+constexpr double HoleAreaFloor = 0.1;
 
 /// Area-preserving map of a poly-annulus from its circle-domain map.
 ///   mesh3d  #V by 3 positions, #F by 3 counter-clockwise faces; every vertex referenced

@@ -381,6 +381,47 @@ TEST(AreaPreservingMap, HoleScaleTwoDoublesTheHoleArea)
   }
 }
 
+// A hole the circle domain makes far smaller than its loop's vertices (a long
+// tube's far end) gets the floor share HoleAreaFloor * (loop vertices) * pi /
+// #V instead, scales applying on top; real-sized holes are left alone.
+TEST(AreaPreservingMap, TinyHoleIsRaisedToTheFloor)
+{
+  const std::vector<synthetic::Circle> holes = { { 0.35, 0.1, 0.25 }, { -0.4, -0.3, 0.15 } };
+  const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain(holes, 0.03), holes);
+  ASSERT_EQ(p.Centers.size(), 2u);
+  std::vector<double> radii = p.Radii;
+  radii[1] = 1e-6; // as the conformal map of a long open tube sizes its far hole
+  std::vector<std::size_t> loopSizes;
+  for (std::size_t l = 0; l < p.Loops.size(); ++l)
+  {
+    if (static_cast<int>(l) != p.Exterior)
+    {
+      loopSizes.push_back(p.Loops[l].size());
+    }
+  }
+  const double pi = 3.14159265358979323846;
+  const double floor =
+    HoleAreaFloor * static_cast<double>(loopSizes[1]) * pi / p.Mesh.NumberOfVertices();
+  for (double scale : { 1.0, 2.0 })
+  {
+    AreaPreservingResult result;
+    const Status status = ComputeAreaPreservingMap(p.Mesh, p.UV, p.Loops, p.Exterior, p.Centers,
+      radii, Eigen::VectorXd(), { 1.0, scale }, OMTOptions(), &result);
+    ASSERT_TRUE(status.Ok()) << status.Message;
+    EXPECT_EQ(result.EnlargedHoles, 1);
+    // Hole cells follow the vertex cells in TargetAreas; the total is pi.
+    const double hole = result.TargetAreas(p.Mesh.NumberOfVertices() + 1);
+    EXPECT_NEAR(hole / (scale * floor), 1.0, 0.01) << "scale " << scale;
+    EXPECT_GT(result.HoleAreas[1], 0.0);
+    EXPECT_EQ(result.InvertedFaces, 0);
+  }
+  AreaPreservingResult plain;
+  ASSERT_TRUE(ComputeAreaPreservingMap(p.Mesh, p.UV, p.Loops, p.Exterior, p.Centers, p.Radii,
+    Eigen::VectorXd(), {}, OMTOptions(), &plain)
+                .Ok());
+  EXPECT_EQ(plain.EnlargedHoles, 0);
+}
+
 TEST(AreaPreservingMap, ImportanceFourQuadruplesTheRegionShare)
 {
   // Importance given per face (as a cell array): vertex factor = area-weighted

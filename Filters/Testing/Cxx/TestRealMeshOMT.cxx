@@ -31,10 +31,6 @@ using omtparam_testing::FieldValue;
 const std::map<std::string, std::string>& KnownDefects()
 {
   static const std::map<std::string, std::string> defects = {
-    { "colon_descending_gca00060.vtp",
-      "the transport converges and no face is inverted after refinement and untangling, but "
-      "std 0.054, max 2.6 (targets 0.04 and 2), and the hole, 3e-6 of a mean face as the "
-      "conformal map sizes it, ends with negative area (overlapping faces round it)" },
     { "colon_rectosigmoid_gca00060.vtp",
       "a tube closed at one end: from the radial area start the transport converges, but the "
       "centroid map of its thin ring-shaped cells turns ~1.4k faces over (std ~26)" },

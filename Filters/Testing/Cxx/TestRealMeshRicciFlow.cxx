@@ -78,6 +78,9 @@ TEST_P(RealMeshRicciFlow, ConvergesRoundAndNotInverted)
                  << " collapsed faces)";
   }
   EXPECT_EQ(inverted, 0.0);
+  // Only the long tube closed at one end needs its tip at the origin.
+  EXPECT_EQ(FieldValue(output, "RicciFlowCentrePoint") >= 0.0,
+    name == "colon_rectosigmoid_gca00060.vtp");
   std::cout << name << ": " << FieldValue(output, "RicciFlowIterations") << " Newton steps, "
             << FieldValue(output, "RicciFlowSeconds") << " s\n";
 }
