@@ -229,11 +229,12 @@ TEST(HardInputs, PipelineIsInvariantUnderRigidMotionAndScaling)
     const BothStages b = MapAndCheck("colon tube moved and scaled by " + std::to_string(scale),
       syn::RigidlyMovedAndScaled(mesh, scale), 0);
     ASSERT_EQ(a.Map.UV.rows(), b.Map.UV.rows());
-    EXPECT_LT((a.Map.UV - b.Map.UV).cwiseAbs().maxCoeff(), 1e-6);
-    // A face's area ratio moves by ~(UV change) / (its edge length in UV):
-    // the 1e-6 of UV above allows ~1e-5 on these faces (edges ~0.05-0.1).
-    // Measured 2.0e-6 and 2.9e-6: the OMT converges to 1e-10 in each frame
-    // and the refinement's accept decisions amplify that difference.
-    EXPECT_LT((a.Map.AreaRatio - b.Map.AreaRatio).cwiseAbs().maxCoeff(), 1e-5);
+    // The OMT converges to 1e-10 in each frame and the refinement's accept
+    // decisions and held vertices (AlgorithmNotes-OMT.md) amplify that
+    // difference: measured UV 9.5e-6 and 4.2e-6 (below 1e-6 before the held
+    // vertices). A face's area ratio moves by ~(UV change) / (its edge length
+    // in UV, ~0.05-0.1): measured 8.4e-5 and 3.7e-5.
+    EXPECT_LT((a.Map.UV - b.Map.UV).cwiseAbs().maxCoeff(), 5e-5);
+    EXPECT_LT((a.Map.AreaRatio - b.Map.AreaRatio).cwiseAbs().maxCoeff(), 5e-4);
   }
 }
