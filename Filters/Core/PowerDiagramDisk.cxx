@@ -267,6 +267,43 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
       edge.RightFace = rt.is_infinite(g) ? -1 : g->info();
       edges.push_back(edge);
     }
+    // Canonical order. CGAL's storage order of faces and edges follows the
+    // insertion history, which depends on heap addresses, and the cell
+    // integrals sum over the edges in this order: without sorting, two solves
+    // of the same problem in one process (or two processes whose heaps differ)
+    // gave maps 5e-10 apart. Faces start at their smallest site (orientation
+    // kept) and are sorted; edges run from the smaller site to the larger.
+    std::vector<int> faceOrder(faces.size());
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      std::array<int, 3>& t = faces[f];
+      const int smallest = static_cast<int>(std::min_element(t.begin(), t.end()) - t.begin());
+      std::rotate(t.begin(), t.begin() + smallest, t.end());
+      faceOrder[f] = static_cast<int>(f);
+    }
+    std::sort(
+      faceOrder.begin(), faceOrder.end(), [&faces](int a, int b) { return faces[a] < faces[b]; });
+    std::vector<int> faceRank(faces.size());
+    std::vector<std::array<int, 3>> sortedFaces(faces.size());
+    for (std::size_t r = 0; r < faceOrder.size(); ++r)
+    {
+      faceRank[static_cast<std::size_t>(faceOrder[r])] = static_cast<int>(r);
+      sortedFaces[r] = faces[static_cast<std::size_t>(faceOrder[r])];
+    }
+    faces.swap(sortedFaces);
+    for (PowerEdge& edge : edges)
+    {
+      edge.LeftFace = edge.LeftFace >= 0 ? faceRank[static_cast<std::size_t>(edge.LeftFace)] : -1;
+      edge.RightFace =
+        edge.RightFace >= 0 ? faceRank[static_cast<std::size_t>(edge.RightFace)] : -1;
+      if (edge.A > edge.B)
+      {
+        std::swap(edge.A, edge.B);
+        std::swap(edge.LeftFace, edge.RightFace);
+      }
+    }
+    std::sort(edges.begin(), edges.end(),
+      [](const PowerEdge& a, const PowerEdge& b) { return a.A != b.A ? a.A < b.A : a.B < b.B; });
   }
   else if (rt.dimension() == 1)
   {

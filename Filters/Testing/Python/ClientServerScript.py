@@ -6,7 +6,7 @@ usage: pvpython ClientServerScript.py PORT PLUGIN.so MESH.vtp [SERVER_RANKS]
 
 The fetched map must be the one a serial run of the same filters in this
 process gives (the omtparam Python package: PYTHONPATH must hold the build's
-dist-packages): same field statistics to 1e-9 and TCoords to 1e-6, and sane on its own
+dist-packages): same field statistics and TCoords to 1e-9, and sane on its own
 (AreaRatioStd < 0.1, no inverted face, TCoords in the unit disk).
 """
 import math
@@ -98,9 +98,7 @@ if tcoords is not None and serial_tcoords is not None and serial.GetNumberOfPoin
     worst = max(math.hypot(tcoords.GetTuple2(i)[0] - serial_tcoords.GetTuple2(i)[0],
                            tcoords.GetTuple2(i)[1] - serial_tcoords.GetTuple2(i)[1])
                 for i in range(points))
-    # The refinement's held steps amplify the transport's run-to-run rounding
-    # differences (measured up to 1.5e-9 here, 1.2e-8 under MPI).
-    check(worst <= 1e-6, f"TCoords equal the serial map (largest difference {worst:.3e})")
+    check(worst <= 1e-9, f"TCoords equal the serial map (largest difference {worst:.3e})")
 
 Disconnect()
 print(f"{checks - len(failures)} passed, {len(failures)} failed", flush=True)

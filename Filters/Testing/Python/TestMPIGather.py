@@ -44,10 +44,11 @@ rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
 failures = []
 checks = 0
 TOLERANCE = 1e-9  # statistics (relative)
-# TCoords: the refinement's held steps (AlgorithmNotes-OMT.md) amplify the
-# transport's run-to-run rounding differences; measured up to 1.2e-8.
+# TCoords: the gathered surface numbers its points in another order than the
+# serial one, so sums run in another order, and the refinement's held steps
+# (AlgorithmNotes-OMT.md) amplify that rounding; measured up to 9.4e-9.
 TCOORDS_TOLERANCE = 1e-6
-CELL_TOLERANCE = 1e-5  # AreaDistortion: a ratio of small areas (measured 5.8e-8)
+CELL_TOLERANCE = 1e-5  # AreaDistortion: a ratio of small areas (measured 2.5e-8)
 STATISTICS = ["AreaRatioMean", "AreaRatioStd", "AreaRatioMax", "InvertedFaces",
               "OMTIterations", "OMTMaxRelativeAreaError", "RicciFlowIterations",
               "RicciFlowCurvatureError"]
