@@ -6,6 +6,7 @@
 #include "AreaPreservingMap.h"
 #include "MeshTopology.h"
 #include "PowerDiagramDisk.h"
+#include "RicciFlow.h"
 #include "SemiDiscreteOMT.h"
 #include "SyntheticMeshes.h"
 
@@ -420,6 +421,28 @@ TEST(AreaPreservingMap, TinyHoleIsRaisedToTheFloor)
     Eigen::VectorXd(), {}, OMTOptions(), &plain)
                 .Ok());
   EXPECT_EQ(plain.EnlargedHoles, 0);
+}
+
+// Two solves of one problem in one process give the same bits. CGAL's storage
+// order of the power diagram follows heap addresses, which differ on the
+// second solve; before the diagram's faces and edges were put in a canonical
+// order, the two maps of this cylinder were 5e-10 apart.
+TEST(AreaPreservingMap, RepeatedSolveIsBitIdentical)
+{
+  const TriangleMesh mesh = synthetic::MakeCylinder(1.0, 2.0, 64, 20);
+  MeshTopology topology(mesh.NumberOfVertices(), mesh.F);
+  RicciFlowResult flow;
+  ASSERT_TRUE(
+    ComputeCircleDomainMap(mesh, topology.BoundaryLoops(), RicciFlowOptions(), &flow).Ok());
+  AreaPreservingResult first, second;
+  for (AreaPreservingResult* result : { &first, &second })
+  {
+    ASSERT_TRUE(ComputeAreaPreservingMap(mesh, flow.UV, topology.BoundaryLoops(), flow.ExteriorLoop,
+      flow.HoleCenters, flow.HoleRadii, Eigen::VectorXd(), {}, OMTOptions(), result, true, 10)
+                  .Ok());
+  }
+  EXPECT_EQ((first.UV - second.UV).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(first.MaxRelativeAreaError, second.MaxRelativeAreaError);
 }
 
 TEST(AreaPreservingMap, ImportanceFourQuadruplesTheRegionShare)
