@@ -178,28 +178,22 @@ std::vector<std::vector<int>> VertexRings(int nv, const Eigen::MatrixXi& F)
   return rings;
 }
 
+/// Whether a point is a finite point of the closed unit disk (up to rounding).
+bool InsideDisk(const Eigen::RowVector2d& p)
+{
+  const double r = p.norm();
+  return std::isfinite(r) && r <= 1.0 + 1e-9;
+}
+
 /// Number of rows of UV that are not finite points of the closed unit disk.
 int CountOutsideDisk(const Eigen::MatrixXd& UV)
 {
   int count = 0;
   for (Eigen::Index v = 0; v < UV.rows(); ++v)
   {
-    const double r = UV.row(v).norm();
-    count += (std::isfinite(r) && r <= 1.0 + 1e-9) ? 0 : 1;
+    count += InsideDisk(UV.row(v)) ? 0 : 1;
   }
   return count;
-}
-
-/// Signed area enclosed by a closed loop of UV points (positive counter-clockwise).
-double LoopArea(const Eigen::MatrixXd& UV, const std::vector<int>& loop)
-{
-  double area = 0.0;
-  for (std::size_t k = 0; k < loop.size(); ++k)
-  {
-    const int a = loop[k], b = loop[(k + 1) % loop.size()];
-    area += 0.5 * (UV(a, 0) * UV(b, 1) - UV(a, 1) * UV(b, 0));
-  }
-  return area;
 }
 
 /// Face-area refinement (see the .cxx header comment): Levenberg-Marquardt on
@@ -233,7 +227,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   auto holeWeight = [&](std::size_t h) { return std::sqrt(holeTargets[h] / meanTarget); };
   // w_h r_h; inner loops run clockwise, so the hole's area is minus the loop's.
   auto holeResidual = [&](const Eigen::MatrixXd& X, std::size_t h)
-  { return holeWeight(h) * (-LoopArea(X, holes[h]) - holeTargets[h]) / holeTargets[h]; };
+  { return holeWeight(h) * (-LoopSignedArea2D(X, holes[h]) - holeTargets[h]) / holeTargets[h]; };
   auto energy = [&](const Eigen::MatrixXd& X, int* nonPositive)
   {
     const Eigen::VectorXd areas = SignedFaceAreas2D(X, F);
@@ -454,8 +448,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
           }
           for (int k = 0; k < nv; ++k)
           {
-            const double r = trial.row(k).norm();
-            if (!(r <= 1.0 + 1e-9) && UV.row(k).norm() <= 1.0 + 1e-9)
+            if (!InsideDisk(trial.row(k)) && InsideDisk(UV.row(k)))
             {
               hold[static_cast<std::size_t>(k)] *= 0.25;
               held = true;
@@ -987,7 +980,7 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     std::vector<double> holeTargets;
     for (int l = 0; l < numberOfLoops; ++l)
     {
-      const double area = -LoopArea(uv, loops[l]);
+      const double area = -LoopSignedArea2D(uv, loops[l]);
       if (l != exteriorLoop && area >= faceTargets.mean())
       {
         holes.push_back(loops[l]);
@@ -1066,7 +1059,7 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     if (l != exteriorLoop)
     {
       // Inner loops run clockwise (surface on their left): negate.
-      result->HoleAreas.push_back(-LoopArea(result->UV, loops[l]));
+      result->HoleAreas.push_back(-LoopSignedArea2D(result->UV, loops[l]));
     }
   }
   result->Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

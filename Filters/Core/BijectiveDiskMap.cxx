@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "BijectiveDiskMap.h"
 
+#include "Distortion.h"
+
 #include "RicciFlow.h"
 #include "SparseSolver.h"
 
@@ -432,7 +434,7 @@ Status ComputeBijectiveDiskMap(const TriangleMesh& mesh, const std::vector<std::
 }
 
 Status ComputeRadialAreaStart(const TriangleMesh& mesh, const std::vector<int>& exteriorLoop,
-  const Eigen::MatrixXd& UV, Eigen::MatrixXd* startUV, int bins, int* invertedFaces)
+  const Eigen::MatrixXd& UV, Eigen::MatrixXd* startUV, int bins)
 {
   const int nv = mesh.NumberOfVertices();
   if (!startUV || UV.rows() != nv || UV.cols() != 2 || exteriorLoop.empty())
@@ -536,28 +538,7 @@ Status ComputeRadialAreaStart(const TriangleMesh& mesh, const std::vector<int>& 
     const double inside = atOrigin + prefixArea[a] + std::max(0.0, window);
     S.row(v) = UV.row(v) / UV.row(v).norm() * std::sqrt(std::min(1.0, inside / total));
   }
-  if (invertedFaces)
-  {
-    *invertedFaces = static_cast<int>((SignedFaceAreas2D(S, mesh.F).array() <= 0.0).count());
-  }
   return Status::Success();
-}
-
-double SmallestAreaRatio(
-  const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F)
-{
-  const Eigen::VectorXd a3 = FaceAreas(V, F);
-  const Eigen::VectorXd a2 = SignedFaceAreas2D(UV, F);
-  const double total3 = a3.sum(), total2 = a2.sum();
-  double smallest = std::numeric_limits<double>::infinity();
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-  {
-    if (a3(f) > 0.0)
-    {
-      smallest = std::min(smallest, (a2(f) / total2) / (a3(f) / total3));
-    }
-  }
-  return smallest;
 }
 
 const char* TransportStartName(TransportStartKind kind)
@@ -584,7 +565,11 @@ Status ComputeTransportStart(const TriangleMesh& mesh, const std::vector<std::ve
   *start = TransportStart();
   start->UV = conformalUV;
   start->CollapsedFaces = CountCollapsedFaces(conformalUV, mesh.F);
-  start->SmallestAreaRatio = SmallestAreaRatio(mesh.V, conformalUV, mesh.F);
+  {
+    AreaRatioStatistics ratios;
+    ComputeAreaRatioStatistics(mesh.V, conformalUV, mesh.F, &ratios);
+    start->SmallestAreaRatio = ratios.Min;
+  }
   std::vector<Eigen::Vector2d> bijectiveCenters;
   if (start->CollapsedFaces == 0 && loops.size() == 1 && start->SmallestAreaRatio < 1e-24)
   {
@@ -623,25 +608,23 @@ Status ComputeTransportStart(const TriangleMesh& mesh, const std::vector<std::ve
     {
       continue;
     }
-    Eigen::MatrixXd points(static_cast<Eigen::Index>(loops[l].size()), 2);
-    for (size_t k = 0; k < loops[l].size(); ++k)
-    {
-      points.row(static_cast<Eigen::Index>(k)) = start->UV.row(loops[l][k]);
-    }
     Eigen::Vector2d center;
     double radius = 0.0;
-    FitCircle(points, center, radius);
     if (start->Kind == TransportStartKind::BijectiveDiskMap)
     {
-      // The hole is a star-shaped polygon: its area sets the hole's mass.
-      double area = 0.0;
-      for (Eigen::Index k = 0; k < points.rows(); ++k)
-      {
-        const Eigen::Index next = (k + 1) % points.rows();
-        area += points(k, 0) * points(next, 1) - points(next, 0) * points(k, 1);
-      }
-      radius = std::sqrt(std::abs(0.5 * area) / 3.14159265358979323846);
+      // The hole is a star-shaped polygon round its virtual centre: its area
+      // sets the hole's mass.
       center = bijectiveCenters[start->HoleCenters.size()];
+      radius = std::sqrt(std::abs(LoopSignedArea2D(start->UV, loops[l])) / 3.14159265358979323846);
+    }
+    else
+    {
+      Eigen::MatrixXd points(static_cast<Eigen::Index>(loops[l].size()), 2);
+      for (size_t k = 0; k < loops[l].size(); ++k)
+      {
+        points.row(static_cast<Eigen::Index>(k)) = start->UV.row(loops[l][k]);
+      }
+      FitCircle(points, center, radius);
     }
     start->HoleCenters.push_back(center);
     start->HoleRadii.push_back(radius);

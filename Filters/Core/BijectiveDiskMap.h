@@ -106,18 +106,9 @@ Status ComputeBijectiveDiskMap(const TriangleMesh& mesh, const std::vector<std::
 ///   UV  #V by 2 positions in the closed unit disk, exteriorLoop on the circle
 ///   startUV  output #V by 2
 ///   bins  0: the square root of the number of interior points
-///   invertedFaces  optional output: faces with non-positive area in startUV
 ///   returns Ok, or InvalidParameter (sizes do not match, a point outside the disk)
 Status ComputeRadialAreaStart(const TriangleMesh& mesh, const std::vector<int>& exteriorLoop,
-  const Eigen::MatrixXd& UV, Eigen::MatrixXd* startUV, int bins = 0, int* invertedFaces = nullptr);
-
-/// Smallest ratio over the faces of (2-D area / total 2-D area) / (3-D area /
-/// total 3-D area), with signed 2-D areas; faces without 3-D area are skipped.
-/// Below about 1e-24 the transport cannot start from these sites
-/// (ComputeRadialAreaStart).
-///   V  #V by 3, UV  #V by 2, F  #F by 3
-double SmallestAreaRatio(
-  const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F);
+  const Eigen::MatrixXd& UV, Eigen::MatrixXd* startUV, int bins = 0);
 
 /// Where the transport's sites come from.
 enum class TransportStartKind
@@ -149,7 +140,9 @@ struct TransportStart
   /// radii of circles of the holes' polygon areas (bijective start).
   std::vector<Eigen::Vector2d> HoleCenters;
   std::vector<double> HoleRadii;
-  /// Of the conformal map: CountCollapsedFaces and SmallestAreaRatio.
+  /// Of the conformal map: CountCollapsedFaces, and the smallest per-face
+  /// area ratio (AreaRatioStatistics::Min, Distortion.h); below 1e-24 the
+  /// transport cannot start from these sites.
   int CollapsedFaces = 0;
   double SmallestAreaRatio = 0.0;
 };

@@ -1530,8 +1530,6 @@ Status TipCentredLayout(const TriangleMesh& mesh, const std::vector<int>& exteri
   {
     return status;
   }
-  solver.LoopSign.assign(2, -1.0);
-  solver.LoopSign[exterior] = 1.0;
   if (options.Scheme == ConformalScheme::VertexScaling)
   {
     solver.FlipToDelaunay();
@@ -1806,6 +1804,33 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
   {
     return status;
   }
+  const auto countInverted = [&mesh](const Eigen::MatrixXd& P)
+  { return static_cast<int>((SignedFaceAreas2D(P, mesh.F).array() <= 0.0).count()); };
+  // The last steps of every layout: the rotation that puts the first exterior
+  // vertex on the positive x axis, the roundness of the circle loops (measured
+  // before the exterior vertices are put exactly on the unit circle, a move no
+  // larger than it), then that projection. Returns the roundness.
+  const auto finishNormalisation = [&](Eigen::MatrixXd& P)
+  {
+    const int v = boundaryLoops[static_cast<size_t>(exterior)].front();
+    const Complex r = std::conj(Complex(P(v, 0), P(v, 1)) / std::abs(Complex(P(v, 0), P(v, 1))));
+    for (Eigen::Index i = 0; i < P.rows(); ++i)
+    {
+      const Complex z = Complex(P(i, 0), P(i, 1)) * r;
+      P(i, 0) = z.real();
+      P(i, 1) = z.imag();
+    }
+    double roundness = 0.0;
+    for (int l = 0; l < loopsCount; ++l)
+    {
+      roundness = std::max(roundness, LoopRoundness(P, circleLoops[static_cast<size_t>(l)]));
+    }
+    for (int w : boundaryLoops[static_cast<size_t>(exterior)])
+    {
+      P.row(w) /= P.row(w).norm();
+    }
+    return roundness;
+  };
   result->HarmonicInterior = false;
   if (options.HarmonicInterior)
   {
@@ -1820,9 +1845,7 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
       DistortionStatistics flow, replaced;
       ComputeDistortion(mesh.V, X, mesh.F, &flow);
       ComputeDistortion(mesh.V, harmonic, mesh.F, &replaced);
-      const auto inverted = [&](const Eigen::MatrixXd& P)
-      { return (SignedFaceAreas2D(P, mesh.F).array() <= 0.0).count(); };
-      if (inverted(harmonic) <= inverted(X) &&
+      if (countInverted(harmonic) <= countInverted(X) &&
         replaced.MeanAngleErrorDegrees < flow.MeanAngleErrorDegrees)
       {
         X.swap(harmonic);
@@ -1847,28 +1870,7 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
   }
   // Mobius normalisation: area-weighted centroid at the origin.
   CenterByDiskAutomorphism(X, VertexAreas(mesh.V, mesh.F));
-  // Rotation: the first vertex of the exterior loop on the positive x axis.
-  {
-    const int v = boundaryLoops[static_cast<size_t>(exterior)].front();
-    const Complex r = std::conj(Complex(X(v, 0), X(v, 1)) / std::abs(Complex(X(v, 0), X(v, 1))));
-    for (Eigen::Index i = 0; i < X.rows(); ++i)
-    {
-      const Complex z = Complex(X(i, 0), X(i, 1)) * r;
-      X(i, 0) = z.real();
-      X(i, 1) = z.imag();
-    }
-  }
-  // Roundness is measured before the exterior vertices are put exactly on the
-  // unit circle (they are off by at most the roundness).
-  double roundness = 0.0;
-  for (int l = 0; l < loopsCount; ++l)
-  {
-    roundness = std::max(roundness, LoopRoundness(X, circleLoops[static_cast<size_t>(l)]));
-  }
-  for (int v : boundaryLoops[static_cast<size_t>(exterior)])
-  {
-    X.row(v) /= X.row(v).norm();
-  }
+  const double roundness = finishNormalisation(X);
   result->UV = X;
   for (int l = 0; l < loopsCount; ++l)
   {
@@ -1889,8 +1891,7 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
     result->HoleRadii.push_back(radius);
   }
   result->Roundness = roundness;
-  const Eigen::VectorXd signedAreas = SignedFaceAreas2D(X, mesh.F);
-  result->InvertedFaces = static_cast<int>((signedAreas.array() <= 0.0).count());
+  result->InvertedFaces = countInverted(X);
   result->CollapsedFaces = CountCollapsedFaces(X, mesh.F);
   if (result->CollapsedFaces > 0 && loopsCount == 1)
   {
@@ -1938,21 +1939,7 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
     }
     if (centredStatus.Ok())
     {
-      const int v = boundaryLoops[static_cast<size_t>(exterior)].front();
-      const Complex r = std::conj(Complex(centred(v, 0), centred(v, 1))) /
-        std::abs(Complex(centred(v, 0), centred(v, 1)));
-      for (Eigen::Index i = 0; i < centred.rows(); ++i)
-      {
-        const Complex z = Complex(centred(i, 0), centred(i, 1)) * r;
-        centred(i, 0) = z.real();
-        centred(i, 1) = z.imag();
-      }
-      const double centredRoundness =
-        LoopRoundness(centred, circleLoops[static_cast<size_t>(exterior)]);
-      for (int w : boundaryLoops[static_cast<size_t>(exterior)])
-      {
-        centred.row(w) /= centred.row(w).norm();
-      }
+      const double centredRoundness = finishNormalisation(centred);
       const int collapsed = CountCollapsedFaces(centred, mesh.F);
       if (collapsed < result->CollapsedFaces)
       {
@@ -1965,8 +1952,7 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
         result->Factorizations += tipRun.Factorizations;
         result->EdgeFlips += flips;
         result->CurvatureError = std::max(result->CurvatureError, tipRun.CurvatureError);
-        result->InvertedFaces =
-          static_cast<int>((SignedFaceAreas2D(centred, mesh.F).array() <= 0.0).count());
+        result->InvertedFaces = countInverted(centred);
         result->CollapsedFaces = collapsed;
       }
     }

@@ -75,4 +75,15 @@ Eigen::MatrixXd FaceSideLengths(const Eigen::MatrixXd& V, const Eigen::MatrixXi&
   return lengths;
 }
 
+double LoopSignedArea2D(const Eigen::MatrixXd& UV, const std::vector<int>& loop)
+{
+  double area = 0.0;
+  for (std::size_t k = 0; k < loop.size(); ++k)
+  {
+    const int a = loop[k], b = loop[(k + 1) % loop.size()];
+    area += 0.5 * (UV(a, 0) * UV(b, 1) - UV(a, 1) * UV(b, 0));
+  }
+  return area;
+}
+
 } // namespace omtparam

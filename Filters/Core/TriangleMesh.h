@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace omtparam
 {
 
@@ -30,6 +32,12 @@ Eigen::VectorXd FaceAreas(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
 ///   UV  #V by 2 positions, F  #F by 3
 ///   returns #F signed areas
 Eigen::VectorXd SignedFaceAreas2D(const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F);
+
+/// Signed area enclosed by a closed loop of planar points (shoelace formula;
+/// positive counter-clockwise, so an inner loop with the surface on its left
+/// gives minus its hole's area).
+///   UV  #V by 2 positions, loop  vertex indices in order
+double LoopSignedArea2D(const Eigen::MatrixXd& UV, const std::vector<int>& loop);
 
 /// One third of the area of the faces around each vertex (the paper's mu_k).
 ///   returns #V areas; vertices referenced by no face get 0

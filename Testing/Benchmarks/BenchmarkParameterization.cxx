@@ -126,7 +126,7 @@ struct Phases
   double Stage1 = 0.0;     // Ricci flow (RicciFlowResult::Seconds)
   int Stage1Newton = 0;
   int Stage1Factorizations = 0;
-  double BijectiveStart = 0.0; // only where the conformal map collapses faces
+  double TransportStart = 0.0; // ComputeTransportStart (a bijective map where needed)
   double Stage2 = 0.0;         // AreaPreservingResult::Seconds
   double Stage2Solver = 0.0;   // its OMT solves (transport and reference)
   int Stage2Newton = 0;
@@ -338,7 +338,7 @@ bool RunPipeline(const vtkParameterizationInput& prepared, const Options& option
   {
     const auto startStart = std::chrono::steady_clock::now();
     status = ComputeTransportStart(mesh, loops, flow.ExteriorLoop, flow.UV, &startMap);
-    phases->BijectiveStart = Since(startStart);
+    phases->TransportStart = Since(startStart);
     if (!status.Ok())
     {
       ours->Seconds = Since(start);
@@ -657,7 +657,7 @@ int ScalingRun(Options options)
   std::printf("SCALING %d %d %.3f %.3f %.3f %d %d %.3f %.3f %.3f %d %d %d %.3f %.3f %ld %.6g %d %d "
               "%ld %s %ld %ld %ld %ld %ld\n",
     prepared.Mesh.NumberOfFaces(), prepared.Mesh.NumberOfVertices(), phases.Read, phases.Validation,
-    phases.Stage1, phases.Stage1Newton, phases.Stage1Factorizations, phases.BijectiveStart,
+    phases.Stage1, phases.Stage1Newton, phases.Stage1Factorizations, phases.TransportStart,
     phases.Stage2, phases.Stage2Solver, phases.Stage2Newton, phases.Stage2ReferenceNewton,
     phases.RefinementSteps, phases.Output, phases.Total, peak,
     ours.HasStatistics ? ours.Distortion.Area.Std : -1.0,
@@ -791,14 +791,14 @@ int Scaling(const Options& options, const char* self)
       found = true;
       std::istringstream in(line.substr(8));
       int f = 0, v = 0, n1 = 0, fact = 0, n2 = 0, n2ref = 0, refinement = 0, inverted = 0, ok = 0;
-      double read = 0, validation = 0, s1 = 0, bijective = 0, s2 = 0, solver = 0, out = 0, all = 0,
-             std = 0;
+      double read = 0, validation = 0, s1 = 0, transportStart = 0, s2 = 0, solver = 0, out = 0,
+             all = 0, std = 0;
       long peak = 0, baseline = 0, afterRead = 0, afterValidation = 0, afterStage1 = 0,
            afterStage2 = 0, afterOutput = 0;
       std::string state;
-      in >> f >> v >> read >> validation >> s1 >> n1 >> fact >> bijective >> s2 >> solver >> n2 >>
-        n2ref >> refinement >> out >> all >> peak >> std >> inverted >> ok >> baseline >> state >>
-        afterRead >> afterValidation >> afterStage1 >> afterStage2 >> afterOutput;
+      in >> f >> v >> read >> validation >> s1 >> n1 >> fact >> transportStart >> s2 >> solver >>
+        n2 >> n2ref >> refinement >> out >> all >> peak >> std >> inverted >> ok >> baseline >>
+        state >> afterRead >> afterValidation >> afterStage1 >> afterStage2 >> afterOutput;
       const auto mib = [](long kib) { return Fixed(kib / 1024.0, 0); };
       const double endToEnd = read + all + out;
       std::ostringstream row;
