@@ -883,9 +883,11 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     }
     OMTResult reference;
     // The reference solve only estimates a bias: where it converges it does so
-    // in a few steps, so a stalled one is cut short instead of costing minutes.
+    // in a few steps (4-11 on the real meshes), so a stalled one is cut short:
+    // at 30 steps the three real meshes where it stalls spent up to 75 % of
+    // their OMT time on it.
     OMTOptions referenceOptions = stageOptions;
-    referenceOptions.MaximumIterations = std::min(options.MaximumIterations, 30);
+    referenceOptions.MaximumIterations = std::min(options.MaximumIterations, 15);
     Status status = correctBias
       ? SolveSemiDiscreteOMTOnDisk(current, referenceTargets, referenceOptions, &reference)
       : Status::Success();
@@ -947,6 +949,18 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     {
       plainUV = plain;
       SnapBoundary(omt.Diagram, nv, loops[exteriorLoop], holeOfVertex, plainUV);
+      // A correction that pushes vertices out of the disk where the plain
+      // centroids do not is a bad estimate (the reference placement differs
+      // from the actual one by more than the 1-ring Jacobian can carry):
+      // measured, its refinement also ends outside the disk (hand_disk 535
+      // vertices -> 266, colon_rectosigmoid 2612 -> 207) and the plain map
+      // refined next was kept, so refining it first wasted 55-60 % of stage 2.
+      if (CountOutsideDisk(UV) > CountOutsideDisk(plainUV))
+      {
+        result->UV = plainUV;
+        result->BiasCorrectionSkipped = true;
+        plainUV.resize(0, 0);
+      }
     }
   }
   result->RefinementSteps = 0;
