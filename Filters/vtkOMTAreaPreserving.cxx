@@ -293,7 +293,7 @@ int vtkOMTAreaPreserving::RequestData(
   omtparam::AreaPreservingResult result;
   const omtparam::Status status = omtparam::ComputeAreaPreservingMap(prepared.Mesh, startUV,
     prepared.Loops, 0, holeCenters, holeRadii, importance, holeScales, options, &result,
-    /*correctCentroidBias=*/true, this->FaceAreaRefinementSteps);
+    /*correctCentroidBias=*/this->FaceAreaRefinementSteps == 0, this->FaceAreaRefinementSteps);
   if (!status.Ok())
   {
     this->Fail(output, static_cast<int>(status.Code), status.Message);

@@ -64,7 +64,10 @@ public:
    * sliding along the circle, bring the per-face area-ratio std from ~0.1-0.3
    * to 0.001-0.02 on real meshes, never creating an inverted face. Faces the
    * placement inverts are untangled whatever this value (see
-   * Documentation/AlgorithmNotes-OMT.md). Default 10.
+   * Documentation/AlgorithmNotes-OMT.md). With 0 the centroids are corrected
+   * for their discretisation bias by a second, reference transport; with
+   * refinement that correction is skipped, because the refinement ends as
+   * good or better without it and 15-45 % sooner. Default 10.
    */
   vtkSetClampMacro(FaceAreaRefinementSteps, int, 0, 1000);
   vtkGetMacro(FaceAreaRefinementSteps, int);

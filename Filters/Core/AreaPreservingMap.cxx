@@ -14,7 +14,10 @@
 // Boundary vertices are then snapped back to the unit circle / their hole cell.
 // This is exact for the identity problem and cut the std on a paraboloid over
 // the disk from 0.105 to 0.009 (39k faces), at the price of one more OMT solve
-// (cheap: it starts from Voronoi and takes a few Newton steps).
+// (it starts from Voronoi and takes a few Newton steps). Followed by the
+// face-area refinement below, the plain centroids end as good or better on
+// the real meshes, so the filter corrects the bias only when it does not
+// refine (Documentation/AlgorithmNotes-OMT.md).
 //
 // Per-face areas and inverted faces. Measured on the real meshes (face scans,
 // cortex, colon; conformal map by vertex scaling), the bias-corrected centroid
@@ -983,24 +986,42 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     // of the refinement; it gets a millionth of the mean face instead.
     const double floorTarget = 1e-6 * faceTargets.mean();
     faceTargets = faceTargets.array().max(floorTarget).matrix();
-    faceTargets *= SignedFaceAreas2D(uv, mesh3d.F).sum() / faceTargets.sum();
     const std::vector<int>& circle = loops[exteriorLoop];
-    // The holes keep the areas the placement gave them (the OMT's hole
-    // cells): unheld, they drifted by up to 1 % (face_alex_3holes,
-    // colon_caecum). A hole smaller than a mean face is left free: its
-    // relative residual would dominate the system (colon_descending's hole,
-    // 3e-6 of a face, then took the std from 0.054 to 2.1).
+    // The holes get the areas of their transport targets, scaled like the
+    // faces to the polygon of the exterior loop (inscribed in the circle, so
+    // a little less than pi): unheld, they drifted by up to 1 %
+    // (face_alex_3holes, colon_caecum); held at the polygons the centroid
+    // placement gives them, they kept the placement's bias (a hole scale of
+    // 2 gave 1.978 times the area without the bias correction). A hole
+    // smaller than a mean face is left free: its relative residual would
+    // dominate the system (colon_descending's hole, 3e-6 of a face, then took
+    // the std from 0.054 to 2.1); it and the faces share the rest.
+    const double exteriorArea = LoopSignedArea2D(uv, circle);
+    const double inscribed = exteriorArea / Pi;
+    const double meanFace = (exteriorArea - inscribed * targets.tail(numberOfHoles).sum()) /
+      static_cast<double>(mesh3d.F.rows());
     std::vector<std::vector<int>> holes;
     std::vector<double> holeTargets;
-    for (int l = 0; l < numberOfLoops; ++l)
+    double freeArea = exteriorArea;
+    for (int l = 0, h = 0; l < numberOfLoops; ++l)
     {
-      const double area = -LoopSignedArea2D(uv, loops[l]);
-      if (l != exteriorLoop && area >= faceTargets.mean())
+      if (l == exteriorLoop)
+      {
+        continue;
+      }
+      const double target = inscribed * targets(nv + h++);
+      if (target >= meanFace)
       {
         holes.push_back(loops[l]);
-        holeTargets.push_back(area);
+        holeTargets.push_back(target);
+        freeArea -= target;
+      }
+      else
+      {
+        freeArea += LoopSignedArea2D(uv, loops[l]); // minus the free hole's current area
       }
     }
+    faceTargets *= freeArea / faceTargets.sum();
     int steps = RefineFaceAreas(
       mesh3d.F, faceTargets, circle, false, holes, holeTargets, faceAreaRefinementSteps, uv);
     if ((SignedFaceAreas2D(uv, mesh3d.F).array() <= 0.0).any())

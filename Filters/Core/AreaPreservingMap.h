@@ -97,7 +97,10 @@ constexpr double HoleAreaFloor = 0.1;
 ///   result  output; see AreaPreservingResult
 ///   correctCentroidBias  true: remove the discretisation bias of the centroid
 ///         rule measured on a reference problem (see the .cxx); false: the
-///         paper's plain centroid rule
+///         paper's plain centroid rule. Worth its reference solve only
+///         without refinement: followed by the face-area refinement, the plain
+///         centroids end as good or better on the real meshes (measured in
+///         Documentation/AlgorithmNotes-OMT.md), so callers that refine pass false
 ///   faceAreaRefinementSteps  Levenberg-Marquardt steps at most of the
 ///         face-area refinement that follows the placement (see the .cxx);
 ///         0 = none (the placement of the OMT cells alone; the default until

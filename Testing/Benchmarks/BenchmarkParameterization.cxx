@@ -362,7 +362,7 @@ bool RunPipeline(const vtkParameterizationInput& prepared, const Options& option
     };
   }
   status = ComputeAreaPreservingMap(mesh, startUV, loops, flow.ExteriorLoop, holeCenters, holeRadii,
-    Eigen::VectorXd(), {}, omtOptions, &map, true, options.RefinementSteps);
+    Eigen::VectorXd(), {}, omtOptions, &map, options.RefinementSteps == 0, options.RefinementSteps);
   ours->Seconds = Since(start);
   phases->Stage2 = map.Seconds;
   phases->Stage2Solver = map.SolverSeconds;

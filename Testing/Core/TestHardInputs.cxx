@@ -49,7 +49,7 @@ BothStages MapAndCheck(const std::string& name, const TriangleMesh& mesh, int ex
   }
   status = ComputeAreaPreservingMap(mesh, run.Conformal.UV, run.Loops, run.Conformal.ExteriorLoop,
     run.Conformal.HoleCenters, run.Conformal.HoleRadii, Eigen::VectorXd(), {}, OMTOptions(),
-    &run.Map, true, 10);
+    &run.Map, false, 10);
   EXPECT_TRUE(status.Ok()) << name << ": " << status.Message;
   const AreaPreservingResult& map = run.Map;
   std::cout << "[ figures  ] " << name << ": " << mesh.NumberOfFaces() << " faces, "

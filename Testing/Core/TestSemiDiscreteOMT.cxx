@@ -514,7 +514,8 @@ TEST(AreaPreservingMap, FaceAreaRefinementFixesTheFaceAreas)
 {
   // The paraboloid of CurvedSurfaceMeetsTheQualityTargets, on a coarser mesh:
   // the face-area refinement must bring every face to its 3-D area share
-  // without inverting any (measured: std 0.010 -> 0.00036, max 1.004).
+  // without inverting any (measured: std 0.010 -> 0.0010, max 1.014, from
+  // the plain centroids as in the filter).
   const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain({}, 0.04), {});
   TriangleMesh lifted = p.Mesh;
   lifted.V.conservativeResize(Eigen::NoChange, 3);
@@ -524,7 +525,7 @@ TEST(AreaPreservingMap, FaceAreaRefinementFixesTheFaceAreas)
     Eigen::VectorXd(), {}, OMTOptions(), &omtOnly, true, 0);
   ASSERT_TRUE(status.Ok()) << status.Message;
   status = ComputeAreaPreservingMap(lifted, p.UV, p.Loops, p.Exterior, {}, {}, Eigen::VectorXd(),
-    {}, OMTOptions(), &refined, true, 10);
+    {}, OMTOptions(), &refined, false, 10);
   ASSERT_TRUE(status.Ok()) << status.Message;
   std::cout << "[ figures  ] paraboloid, " << lifted.NumberOfFaces() << " faces: std "
             << omtOnly.AreaRatioStd << " -> " << refined.AreaRatioStd << " after "

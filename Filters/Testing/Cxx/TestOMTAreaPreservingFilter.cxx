@@ -8,6 +8,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkOMTAreaPreserving.h"
@@ -17,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <vector>
 
 namespace
@@ -60,34 +62,29 @@ double MapAreaShare(vtkPolyData* output, const std::vector<bool>& inRegion)
 
 double HoleArea(vtkPolyData* output, int label)
 {
-  // Shoelace area of the loop: its vertices sorted by angle around their mean.
+  // Shoelace area of the loop from its boundary edges (the directed edges of
+  // the counter-clockwise faces without a reverse twin), which need not be
+  // star-shaped: the refinement moves hole vertices freely.
   auto* labels = vtkIntArray::SafeDownCast(output->GetPointData()->GetArray("BoundaryLoop"));
   vtkDataArray* uv = output->GetPointData()->GetTCoords();
-  std::vector<std::pair<double, vtkIdType>> loop;
-  double cx = 0.0, cy = 0.0;
-  for (vtkIdType i = 0; i < output->GetNumberOfPoints(); ++i)
+  std::set<std::pair<vtkIdType, vtkIdType>> edges;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < output->GetNumberOfCells(); ++c)
   {
-    if (labels->GetValue(i) == label)
+    output->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
     {
-      loop.emplace_back(0.0, i);
-      cx += uv->GetComponent(i, 0);
-      cy += uv->GetComponent(i, 1);
+      edges.emplace(ids->GetId(k), ids->GetId((k + 1) % ids->GetNumberOfIds()));
     }
   }
-  cx /= loop.size();
-  cy /= loop.size();
-  for (auto& entry : loop)
-  {
-    entry.first =
-      std::atan2(uv->GetComponent(entry.second, 1) - cy, uv->GetComponent(entry.second, 0) - cx);
-  }
-  std::sort(loop.begin(), loop.end());
   double area = 0.0;
-  for (size_t k = 0; k < loop.size(); ++k)
+  for (const auto& [i, j] : edges)
   {
-    const vtkIdType i = loop[k].second, j = loop[(k + 1) % loop.size()].second;
-    area += uv->GetComponent(i, 0) * uv->GetComponent(j, 1) -
-      uv->GetComponent(j, 0) * uv->GetComponent(i, 1);
+    if (labels->GetValue(i) == label && labels->GetValue(j) == label && !edges.count({ j, i }))
+    {
+      area += uv->GetComponent(i, 0) * uv->GetComponent(j, 1) -
+        uv->GetComponent(j, 0) * uv->GetComponent(i, 1);
+    }
   }
   return 0.5 * std::abs(area);
 }

@@ -9,7 +9,7 @@ RedistributeDataSet and mapped by Ricci Flow Circle Domain and OMT Area
 Preserving. Each rank checks that it holds a non-empty part, that it got its
 own points and cells back, and that the gathered solve equals a serial run of
 the same filters (plain VTK pipeline, one piece): same field statistics, TCoords
-of the same points to 1e-6 and AreaDistortion of the same cells to 1e-5 (statistics to 1e-9). The exit code
+of the same points to 1e-6 and AreaDistortion of the same cells and the statistics to 1e-5. The exit code
 of every rank is the verdict of all ranks.
 
 Without --global-ids the pieces carry no ids and the filters merge the shared
@@ -43,12 +43,14 @@ controller = vtkMultiProcessController.GetGlobalController()
 rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
 failures = []
 checks = 0
-TOLERANCE = 1e-9  # statistics (relative)
 # TCoords: the gathered surface numbers its points in another order than the
 # serial one, so sums run in another order, and the refinement's held steps
-# (AlgorithmNotes-OMT.md) amplify that rounding; measured up to 9.4e-9.
+# (AlgorithmNotes-OMT.md) amplify that rounding; measured up to 9.4e-8.
 TCOORDS_TOLERANCE = 1e-6
-CELL_TOLERANCE = 1e-5  # AreaDistortion: a ratio of small areas (measured 2.5e-8)
+CELL_TOLERANCE = 1e-5  # AreaDistortion: a ratio of small areas (measured 1.5e-6)
+# Statistics (relative): the largest area ratio is one cell's AreaDistortion,
+# so the same tolerance (measured 1.2e-6 on AreaRatioMax, 4e-7 on the std).
+TOLERANCE = CELL_TOLERANCE
 STATISTICS = ["AreaRatioMean", "AreaRatioStd", "AreaRatioMax", "InvertedFaces",
               "OMTIterations", "OMTMaxRelativeAreaError", "RicciFlowIterations",
               "RicciFlowCurvatureError"]
