@@ -199,6 +199,10 @@ int CountOutsideDisk(const Eigen::MatrixXd& UV)
   return count;
 }
 
+/// Rings around the faces still far from their targets that the extra
+/// refinement passes move (ComputeAreaPreservingMap).
+constexpr int ExtraPassRings = 4;
+
 /// Face-area refinement (see the .cxx header comment): Levenberg-Marquardt on
 /// the relative face-area residuals r_f = (A_f(x) - T_f) / T_f, starting from
 /// the OMT placement. Exterior-loop vertices stay fixed, or, with
@@ -218,11 +222,12 @@ int CountOutsideDisk(const Eigen::MatrixXd& UV)
 ///   holes  inner loops (clockwise), holeTargets  their positive target areas
 ///   maximumSteps  accepted steps at most
 ///   UV  #V by 2, refined in place
+///   frozen  #V flags of vertices that must not move, or empty (none)
 ///   returns the number of accepted steps
 int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   const std::vector<int>& exteriorLoop, bool slideExteriorLoop,
   const std::vector<std::vector<int>>& holes, const std::vector<double>& holeTargets,
-  int maximumSteps, Eigen::MatrixXd& UV)
+  int maximumSteps, Eigen::MatrixXd& UV, const std::vector<bool>& frozen = {})
 {
   const int nv = static_cast<int>(UV.rows());
   const Eigen::Index m = F.rows();
@@ -259,11 +264,14 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   {
     onCircle[k] = true;
   }
+  // Vertices without unknowns: the exterior loop unless it slides, and the frozen ones.
+  std::vector<bool> fixed(static_cast<std::size_t>(nv), false);
   int unknowns = 0;
   for (int k = 0; k < nv; ++k)
   {
+    fixed[k] = (onCircle[k] && !slideExteriorLoop) || (!frozen.empty() && frozen[k]);
     column[k] = unknowns;
-    unknowns += onCircle[k] ? (slideExteriorLoop ? 1 : 0) : 2;
+    unknowns += fixed[k] ? 0 : (onCircle[k] ? 1 : 2);
   }
   double lambda = 1e-3;
   int accepted = 0;
@@ -293,7 +301,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
         const int v = F(f, c), next = F(f, (c + 1) % 3), previous = F(f, (c + 2) % 3);
         const double gx = 0.5 * (UV(next, 1) - UV(previous, 1)) / targets(f);
         const double gy = 0.5 * (UV(previous, 0) - UV(next, 0)) / targets(f);
-        if (onCircle[v] && !slideExteriorLoop)
+        if (fixed[v])
         {
           continue;
         }
@@ -338,9 +346,9 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
         const int v = loop[t];
         const int next = loop[(t + 1) % loop.size()];
         const int previous = loop[(t + loop.size() - 1) % loop.size()];
-        if (onCircle[v])
+        if (onCircle[v] || fixed[v])
         {
-          continue; // an inner loop never touches the unit circle; kept safe
+          continue; // (an inner loop never touches the unit circle; kept safe)
         }
         // d(-A)/dx_v and d(-A)/dy_v of the shoelace area A.
         const double gx = -0.5 * (UV(next, 1) - UV(previous, 1)) * w;
@@ -420,7 +428,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
           for (int k = 0; k < nv; ++k)
           {
             const double factor = fraction * hold[static_cast<std::size_t>(k)];
-            if (onCircle[k] && !slideExteriorLoop)
+            if (fixed[k])
             {
               continue;
             }
@@ -1046,7 +1054,10 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     // passes still move: measured (10 steps per pass) max area ratio
     // colon_descending 2.32 -> 1.39, amoeba_annulus 2.38 -> 1.45; on the
     // other real meshes the largest ratio is below 1.8 by then, so they pay
-    // nothing (at 1.5 hand_disk took one more pass: 121 -> 241 s).
+    // nothing (at 1.5 hand_disk took one more pass: 121 -> 241 s). Only the
+    // vertices within ExtraPassRings rings of a face over 1.5 times its
+    // target move, the rest is frozen: a pass over the whole mesh cost 150 s
+    // at 298k faces for a few faces over 1.8.
     const auto needsMore = [&]()
     {
       const Eigen::ArrayXd ratio = SignedFaceAreas2D(uv, mesh3d.F).array() / faceTargets.array();
@@ -1054,8 +1065,38 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     };
     for (int extra = 0; extra < 4 && faceAreaRefinementSteps > 0 && needsMore(); ++extra)
     {
-      const int more = RefineFaceAreas(
-        mesh3d.F, faceTargets, circle, true, holes, holeTargets, faceAreaRefinementSteps, uv);
+      const Eigen::ArrayXd ratio = SignedFaceAreas2D(uv, mesh3d.F).array() / faceTargets.array();
+      std::vector<bool> frozen(static_cast<std::size_t>(nv), true);
+      std::vector<int> front;
+      for (Eigen::Index f = 0; f < mesh3d.F.rows(); ++f)
+      {
+        for (int c = 0; ratio(f) > 1.5 && c < 3; ++c)
+        {
+          if (frozen[mesh3d.F(f, c)])
+          {
+            frozen[mesh3d.F(f, c)] = false;
+            front.push_back(mesh3d.F(f, c));
+          }
+        }
+      }
+      for (int ring = 0; ring < ExtraPassRings; ++ring)
+      {
+        std::vector<int> next;
+        for (int k : front)
+        {
+          for (int j : rings[k])
+          {
+            if (frozen[j])
+            {
+              frozen[j] = false;
+              next.push_back(j);
+            }
+          }
+        }
+        front.swap(next);
+      }
+      const int more = RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets,
+        faceAreaRefinementSteps, uv, frozen);
       steps += more;
       if (more == 0)
       {
