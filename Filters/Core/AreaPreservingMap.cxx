@@ -181,6 +181,45 @@ std::vector<std::vector<int>> VertexRings(int nv, const Eigen::MatrixXi& F)
   return rings;
 }
 
+/// The vertices of some faces and of the rings of vertices around them.
+///   F  #F by 3, faces  indices into F, vertexRings  VertexRings(#V, F)
+///   rings  rings of neighbours added around the faces' vertices
+///   returns #V flags
+std::vector<bool> FaceNeighbourhood(const Eigen::MatrixXi& F, const std::vector<int>& faces,
+  const std::vector<std::vector<int>>& vertexRings, int rings)
+{
+  std::vector<bool> inside(vertexRings.size(), false);
+  std::vector<int> front;
+  for (int f : faces)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (!inside[F(f, c)])
+      {
+        inside[F(f, c)] = true;
+        front.push_back(F(f, c));
+      }
+    }
+  }
+  for (int ring = 0; ring < rings; ++ring)
+  {
+    std::vector<int> next;
+    for (int v : front)
+    {
+      for (int w : vertexRings[v])
+      {
+        if (!inside[w])
+        {
+          inside[w] = true;
+          next.push_back(w);
+        }
+      }
+    }
+    front.swap(next);
+  }
+  return inside;
+}
+
 /// Whether a point is a finite point of the closed unit disk (up to rounding).
 bool InsideDisk(const Eigen::RowVector2d& p)
 {
@@ -348,7 +387,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
         const int previous = loop[(t + loop.size() - 1) % loop.size()];
         if (onCircle[v] || fixed[v])
         {
-          continue; // (an inner loop never touches the unit circle; kept safe)
+          continue; // no unknowns, or on the unit circle (no inner loop is; kept safe)
         }
         // d(-A)/dx_v and d(-A)/dy_v of the shoelace area A.
         const double gx = -0.5 * (UV(next, 1) - UV(previous, 1)) * w;
@@ -651,35 +690,7 @@ int UntangleInvertedFaces(
   int radius = 0;
   for (int sweep = 0; sweep < maximumSweeps && !faces.empty(); ++sweep)
   {
-    std::vector<char> moving(static_cast<std::size_t>(nv), 0);
-    std::vector<int> front;
-    for (int f : faces)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        if (!moving[F(f, c)])
-        {
-          moving[F(f, c)] = 1;
-          front.push_back(F(f, c));
-        }
-      }
-    }
-    for (int ring = 0; ring < radius; ++ring)
-    {
-      std::vector<int> next;
-      for (int v : front)
-      {
-        for (int w : rings[v])
-        {
-          if (!moving[w])
-          {
-            moving[w] = 1;
-            next.push_back(w);
-          }
-        }
-      }
-      front.swap(next);
-    }
+    const std::vector<bool> moving = FaceNeighbourhood(F, faces, rings, radius);
     for (int v = 0; v < nv; ++v)
     {
       if (moving[v] && !fixed[v])
@@ -1058,43 +1069,23 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     // vertices within ExtraPassRings rings of a face over 1.5 times its
     // target move, the rest is frozen: a pass over the whole mesh cost 150 s
     // at 298k faces for a few faces over 1.8.
-    const auto needsMore = [&]()
+    for (int extra = 0; extra < 4 && faceAreaRefinementSteps > 0; ++extra)
     {
       const Eigen::ArrayXd ratio = SignedFaceAreas2D(uv, mesh3d.F).array() / faceTargets.array();
-      return ratio.minCoeff() > 0.0 && ratio.maxCoeff() > 1.8;
-    };
-    for (int extra = 0; extra < 4 && faceAreaRefinementSteps > 0 && needsMore(); ++extra)
-    {
-      const Eigen::ArrayXd ratio = SignedFaceAreas2D(uv, mesh3d.F).array() / faceTargets.array();
-      std::vector<bool> frozen(static_cast<std::size_t>(nv), true);
-      std::vector<int> front;
+      if (!(ratio.minCoeff() > 0.0 && ratio.maxCoeff() > 1.8))
+      {
+        break;
+      }
+      std::vector<int> far;
       for (Eigen::Index f = 0; f < mesh3d.F.rows(); ++f)
       {
-        for (int c = 0; ratio(f) > 1.5 && c < 3; ++c)
+        if (ratio(f) > 1.5)
         {
-          if (frozen[mesh3d.F(f, c)])
-          {
-            frozen[mesh3d.F(f, c)] = false;
-            front.push_back(mesh3d.F(f, c));
-          }
+          far.push_back(static_cast<int>(f));
         }
       }
-      for (int ring = 0; ring < ExtraPassRings; ++ring)
-      {
-        std::vector<int> next;
-        for (int k : front)
-        {
-          for (int j : rings[k])
-          {
-            if (frozen[j])
-            {
-              frozen[j] = false;
-              next.push_back(j);
-            }
-          }
-        }
-        front.swap(next);
-      }
+      std::vector<bool> frozen = FaceNeighbourhood(mesh3d.F, far, rings, ExtraPassRings);
+      frozen.flip();
       const int more = RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets,
         faceAreaRefinementSteps, uv, frozen);
       steps += more;
