@@ -42,6 +42,16 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
+# METIS (Debian libmetis-dev): nested-dissection ordering of the face-area
+# refinement's sparse Cholesky factorizations, stage 2 1.2-1.3x faster at 100k
+# faces (Documentation/AlgorithmNotes-OMT.md). Without it they are ordered by AMD.
+find_path(METIS_INCLUDE_DIR metis.h)
+find_library(METIS_LIBRARY metis)
+if(METIS_INCLUDE_DIR AND METIS_LIBRARY)
+  message(STATUS "OMTParam: METIS ordering (${METIS_LIBRARY})")
+else()
+  message(STATUS "OMTParam: METIS not found, sparse Cholesky ordered by AMD")
+endif()
 
 if(BUILD_TESTING)
   enable_testing()

@@ -260,13 +260,15 @@ constexpr int ExtraPassRings = 4;
 ///   slideExteriorLoop  whether they may move along it
 ///   holes  inner loops (clockwise), holeTargets  their positive target areas
 ///   maximumSteps  accepted steps at most
+///   ordering  of the sparse factorizations (OMTOptions::RefinementOrdering)
 ///   UV  #V by 2, refined in place
 ///   frozen  #V flags of vertices that must not move, or empty (none)
 ///   returns the number of accepted steps
 int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   const std::vector<int>& exteriorLoop, bool slideExteriorLoop,
   const std::vector<std::vector<int>>& holes, const std::vector<double>& holeTargets,
-  int maximumSteps, Eigen::MatrixXd& UV, const std::vector<bool>& frozen = {})
+  int maximumSteps, SparseOrdering ordering, Eigen::MatrixXd& UV,
+  const std::vector<bool>& frozen = {})
 {
   const int nv = static_cast<int>(UV.rows());
   const Eigen::Index m = F.rows();
@@ -287,6 +289,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     return sum;
   };
   SparseCholeskySolver solver;
+  solver.SetOrdering(ordering);
   int nonPositive = 0;
   double current = energy(UV, &nonPositive);
   // A step may not move a vertex out of the disk either.
@@ -1041,15 +1044,15 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
       }
     }
     faceTargets *= freeArea / faceTargets.sum();
-    int steps = RefineFaceAreas(
-      mesh3d.F, faceTargets, circle, false, holes, holeTargets, faceAreaRefinementSteps, uv);
+    int steps = RefineFaceAreas(mesh3d.F, faceTargets, circle, false, holes, holeTargets,
+      faceAreaRefinementSteps, options.RefinementOrdering, uv);
     if ((SignedFaceAreas2D(uv, mesh3d.F).array() <= 0.0).any())
     {
       // Faces the refinement could not turn: untangle them, then let the
       // refinement restore the areas around them (it cannot invert a face).
       UntangleInvertedFaces(mesh3d.F, onBoundary, 100, uv);
-      steps += RefineFaceAreas(
-        mesh3d.F, faceTargets, circle, false, holes, holeTargets, faceAreaRefinementSteps, uv);
+      steps += RefineFaceAreas(mesh3d.F, faceTargets, circle, false, holes, holeTargets,
+        faceAreaRefinementSteps, options.RefinementOrdering, uv);
     }
     // Then the same with the exterior loop sliding along the circle: the
     // OMT sizes a circle vertex's arc by its cell, not by its faces, and an
@@ -1058,8 +1061,8 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     // steps slide the loop far): measured std with the fixed-then-sliding
     // passes colon_caecum 0.95 -> 0.0038, colon_splenic 0.042 -> 0.0019,
     // hand_disk 0.027 -> 0.021, the other meshes equal or lower.
-    steps += RefineFaceAreas(
-      mesh3d.F, faceTargets, circle, true, holes, holeTargets, faceAreaRefinementSteps, uv);
+    steps += RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets,
+      faceAreaRefinementSteps, options.RefinementOrdering, uv);
     // More passes while some face is still over 1.8 times its target, none
     // is inverted (then more passes do not help: colon_rectosigmoid) and the
     // passes still move: measured (10 steps per pass) max area ratio
@@ -1087,7 +1090,7 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
       std::vector<bool> frozen = FaceNeighbourhood(mesh3d.F, far, rings, ExtraPassRings);
       frozen.flip();
       const int more = RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets,
-        faceAreaRefinementSteps, uv, frozen);
+        faceAreaRefinementSteps, options.RefinementOrdering, uv, frozen);
       steps += more;
       if (more == 0)
       {

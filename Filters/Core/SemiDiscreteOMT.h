@@ -25,6 +25,7 @@
 
 #include "OMTStatus.h"
 #include "PowerDiagramDisk.h"
+#include "SparseSolver.h"
 
 #include <Eigen/Core>
 
@@ -41,6 +42,13 @@ struct OMTOptions
   int MaximumIterations = 100;
   /// Threads for the power-diagram geometry (0 = hardware concurrency).
   int NumberOfThreads = 0;
+  /// Fill-reducing ordering of the face-area refinement's factorizations
+  /// (ComputeAreaPreservingMap): one pattern factorized 10 times or more per
+  /// pass, where nested dissection pays for its dearer analysis. The
+  /// transport's own Newton systems keep AMD: their pattern follows the power
+  /// diagram and changes nearly every step. A speed choice only, the maps
+  /// agree to rounding (the benchmark's --ordering-comparison measures both).
+  SparseOrdering RefinementOrdering = SparseOrdering::NestedDissection;
   /// Called before every Newton step with the estimated fraction done in [0, 1]
   /// (log-scale progress of the error towards the tolerance); returning false
   /// aborts the solver with StatusCode::Aborted.

@@ -1,13 +1,130 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "SparseSolver.h"
 
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
+
+#ifdef OMTPARAM_HAS_METIS
+#include <metis.h>
+#endif
 
 #include <algorithm>
 #include <string>
 
 namespace omtparam
 {
+
+namespace
+{
+
+/// Fill-reducing ordering for Eigen's simplicial Cholesky (its Ordering
+/// concept): METIS nested dissection, or AMD without METIS and below
+/// NestedDissectionThreshold graph nodes. On the real meshes nested
+/// dissection leaves 14-15 % less fill than AMD, and stage 2 at 100k faces
+/// runs 1.2-1.3x faster with it ordering the refinement
+/// (Documentation/AlgorithmNotes-OMT.md). Consecutive unknowns whose columns
+/// have the same pattern (the x and y of one vertex) become one graph node, so
+/// METIS orders a graph half the size and keeps each pair together.
+struct NestedDissectionOrdering
+{
+  using PermutationType = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+
+  /// Below this many graph nodes AMD is used (METIS gains nothing there).
+  static constexpr int NestedDissectionThreshold = 2000;
+
+  ///   A  n by n, both triangles of a structurally symmetric matrix
+  ///   permutation  output: position in the new order -> original unknown
+  template <typename MatrixType>
+  void operator()(const MatrixType& A, PermutationType& permutation)
+  {
+#ifdef OMTPARAM_HAS_METIS
+    if (this->NestedDissection(A, permutation))
+    {
+      return;
+    }
+#endif
+    Eigen::AMDOrdering<int>()(A, permutation);
+  }
+
+#ifdef OMTPARAM_HAS_METIS
+  template <typename MatrixType>
+  bool NestedDissection(const MatrixType& A, PermutationType& permutation) const
+  {
+    const int n = static_cast<int>(A.cols());
+    // Supervariables: column j + 1 joins j's node when both hold the same rows.
+    std::vector<int> node(static_cast<std::size_t>(n), 0);
+    std::vector<int> first; // first column of each node
+    for (int j = 0; j < n; ++j)
+    {
+      const bool same = j > 0 && first.back() == j - 1 &&
+        A.outerIndexPtr()[j + 1] - A.outerIndexPtr()[j] ==
+          A.outerIndexPtr()[j] - A.outerIndexPtr()[j - 1] &&
+        std::equal(A.innerIndexPtr() + A.outerIndexPtr()[j],
+          A.innerIndexPtr() + A.outerIndexPtr()[j + 1],
+          A.innerIndexPtr() + A.outerIndexPtr()[j - 1]);
+      if (!same)
+      {
+        first.push_back(j);
+      }
+      node[static_cast<std::size_t>(j)] = static_cast<int>(first.size()) - 1;
+    }
+    idx_t nodes = static_cast<idx_t>(first.size());
+    if (nodes < NestedDissectionThreshold)
+    {
+      return false;
+    }
+    first.push_back(n);
+    // The node graph without self loops (METIS wants none).
+    std::vector<idx_t> offsets(static_cast<std::size_t>(nodes) + 1, 0);
+    std::vector<idx_t> adjacency;
+    adjacency.reserve(static_cast<std::size_t>(A.nonZeros()));
+    std::vector<int> mark(static_cast<std::size_t>(nodes), -1);
+    for (idx_t c = 0; c < nodes; ++c)
+    {
+      mark[static_cast<std::size_t>(c)] = static_cast<int>(c);
+      for (int j = first[static_cast<std::size_t>(c)]; j < first[static_cast<std::size_t>(c) + 1];
+           ++j)
+      {
+        for (int p = A.outerIndexPtr()[j]; p < A.outerIndexPtr()[j + 1]; ++p)
+        {
+          const int other = node[static_cast<std::size_t>(A.innerIndexPtr()[p])];
+          if (mark[static_cast<std::size_t>(other)] != static_cast<int>(c))
+          {
+            mark[static_cast<std::size_t>(other)] = static_cast<int>(c);
+            adjacency.push_back(static_cast<idx_t>(other));
+          }
+        }
+      }
+      offsets[static_cast<std::size_t>(c) + 1] = static_cast<idx_t>(adjacency.size());
+    }
+    idx_t options[METIS_NOPTIONS];
+    METIS_SetDefaultOptions(options);
+    options[METIS_OPTION_NUMBERING] = 0;
+    options[METIS_OPTION_SEED] = 1; // the same ordering, hence the same bits, every run
+    std::vector<idx_t> order(static_cast<std::size_t>(nodes)),
+      inverse(static_cast<std::size_t>(nodes));
+    if (METIS_NodeND(&nodes, offsets.data(), adjacency.data(), nullptr, options, order.data(),
+          inverse.data()) != METIS_OK)
+    {
+      return false;
+    }
+    // order[k]: the node eliminated k-th; its columns follow in their order.
+    permutation.resize(n);
+    int position = 0;
+    for (idx_t k = 0; k < nodes; ++k)
+    {
+      const std::size_t c = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
+      for (int j = first[c]; j < first[c + 1]; ++j)
+      {
+        permutation.indices()(position++) = j;
+      }
+    }
+    return true;
+  }
+#endif
+};
+
+} // namespace
 
 struct SparseCholeskySolver::Internals
 {
@@ -24,7 +141,14 @@ struct SparseCholeskySolver::Internals
   int Analyses = 0;
   int Factorizations = 0;
   double MinimumPivot = 0.0;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> LDLT;
+  SparseOrdering Ordering = SparseOrdering::MinimumDegree;
+  // One factorization object per ordering (Eigen fixes it at compile time).
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, NestedDissectionOrdering>
+    NestedDissectionLDLT;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>
+    MinimumDegreeLDLT;
+
+  bool UsesMinimumDegree() const { return this->Ordering == SparseOrdering::MinimumDegree; }
 
   void BuildMaps(Eigen::Index n)
   {
@@ -113,19 +237,38 @@ Status SparseCholeskySolver::Factorize(const Eigen::SparseMatrix<double>& A, dou
     std::equal(d.InnerIndex.begin(), d.InnerIndex.end(), R.innerIndexPtr());
   if (!samePattern)
   {
-    d.LDLT.analyzePattern(R);
+    if (d.UsesMinimumDegree())
+    {
+      d.MinimumDegreeLDLT.analyzePattern(R);
+    }
+    else
+    {
+      d.NestedDissectionLDLT.analyzePattern(R);
+    }
     d.OuterIndex.assign(R.outerIndexPtr(), R.outerIndexPtr() + m + 1);
     d.InnerIndex.assign(R.innerIndexPtr(), R.innerIndexPtr() + R.nonZeros());
     d.Analysed = true;
     ++d.Analyses;
   }
-  d.LDLT.factorize(R);
+  Eigen::ComputationInfo info;
+  if (d.UsesMinimumDegree())
+  {
+    d.MinimumDegreeLDLT.factorize(R);
+    info = d.MinimumDegreeLDLT.info();
+  }
+  else
+  {
+    d.NestedDissectionLDLT.factorize(R);
+    info = d.NestedDissectionLDLT.info();
+  }
   ++d.Factorizations;
-  if (d.LDLT.info() != Eigen::Success)
+  if (info != Eigen::Success)
   {
     return Status(StatusCode::NumericalFailure, "sparse Cholesky factorization failed");
   }
-  d.MinimumPivot = m > 0 ? d.LDLT.vectorD().minCoeff() : 1.0;
+  d.MinimumPivot = m == 0   ? 1.0
+    : d.UsesMinimumDegree() ? d.MinimumDegreeLDLT.vectorD().minCoeff()
+                            : d.NestedDissectionLDLT.vectorD().minCoeff();
   if (!(d.MinimumPivot > 0.0))
   {
     return Status(StatusCode::NumericalFailure,
@@ -150,12 +293,44 @@ Eigen::MatrixXd SparseCholeskySolver::Solve(const Eigen::MatrixXd& b) const
   {
     rb.row(i) = b.row(d.Full[static_cast<size_t>(i)]);
   }
-  const Eigen::MatrixXd rx = d.LDLT.solve(rb);
+  const Eigen::MatrixXd rx = d.UsesMinimumDegree()
+    ? Eigen::MatrixXd(d.MinimumDegreeLDLT.solve(rb))
+    : Eigen::MatrixXd(d.NestedDissectionLDLT.solve(rb));
   for (Eigen::Index i = 0; i < m; ++i)
   {
     x.row(d.Full[static_cast<size_t>(i)]) = rx.row(i);
   }
   return x;
+}
+
+void SparseCholeskySolver::SetOrdering(SparseOrdering ordering)
+{
+  if (ordering != this->Impl->Ordering)
+  {
+    this->Impl->Ordering = ordering;
+    this->Impl->Analysed = false;
+    this->Impl->Factorized = false;
+  }
+}
+
+bool SparseCholeskySolver::HasNestedDissection()
+{
+#ifdef OMTPARAM_HAS_METIS
+  return true;
+#else
+  return false;
+#endif
+}
+
+Eigen::Index SparseCholeskySolver::FactorNonZeros() const
+{
+  const Internals& d = *this->Impl;
+  if (!d.Factorized)
+  {
+    return 0;
+  }
+  return d.UsesMinimumDegree() ? d.MinimumDegreeLDLT.matrixL().nestedExpression().nonZeros()
+                               : d.NestedDissectionLDLT.matrixL().nestedExpression().nonZeros();
 }
 
 int SparseCholeskySolver::NumberOfAnalyses() const

@@ -5,6 +5,8 @@
 // tree) is done once and reused for every numeric refactorization with the
 // same sparsity pattern; it is redone only when the pattern changes. A gauge
 // (kernel such as the constant vector) is fixed by pinning unknowns to zero.
+// The fill-reducing ordering is AMD, or METIS nested dissection on request
+// (SparseOrdering).
 #ifndef OMTParam_Core_SparseSolver_h
 #define OMTParam_Core_SparseSolver_h
 
@@ -19,6 +21,20 @@
 namespace omtparam
 {
 
+/// Fill-reducing ordering of the factorization.
+enum class SparseOrdering
+{
+  /// Approximate minimum degree (AMD; the default): the cheapest analysis,
+  /// for patterns that change between factorizations (the OMT Hessian
+  /// follows the power diagram's adjacency).
+  MinimumDegree,
+  /// Nested dissection (METIS) where it is built in and the graph has at
+  /// least 2000 nodes, AMD otherwise: less fill and faster factorizations
+  /// for a pattern factorized many times (the face-area refinement), at
+  /// several times AMD's analysis cost.
+  NestedDissection
+};
+
 class SparseCholeskySolver
 {
 public:
@@ -31,6 +47,12 @@ public:
   /// system). Pinning one vertex fixes the additive gauge of a Laplacian.
   ///   pinned  indices in [0, n); changing them forces a new analysis
   void SetPinned(const std::vector<int>& pinned);
+
+  /// The fill-reducing ordering (default MinimumDegree); changing it forces a new analysis.
+  void SetOrdering(SparseOrdering ordering);
+
+  /// Whether this build has METIS, i.e. NestedDissection is more than AMD.
+  static bool HasNestedDissection();
 
   /// Factorizes A restricted to the unpinned unknowns.
   ///   A  n by n symmetric matrix; only its lower triangle (row >= column) is read
@@ -47,6 +69,9 @@ public:
   /// Number of symbolic analyses and of numeric factorizations done so far.
   int NumberOfAnalyses() const;
   int NumberOfFactorizations() const;
+
+  /// Entries of the factor L of the last successful factorization (its fill), 0 before.
+  Eigen::Index FactorNonZeros() const;
 
   /// Smallest pivot of the last factorization (> 0 for a positive definite matrix).
   double MinimumPivot() const;

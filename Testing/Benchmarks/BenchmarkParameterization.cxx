@@ -24,11 +24,14 @@
 //                             [--refinement-steps N (default 10; 0 = OMT placement alone)]
 //   BenchmarkParameterization --scaling MESH [--levels 0,1,2,3] [--work DIR] [--markdown FILE]
 //                             [--scheme ...] [--refinement-steps N]
+//   BenchmarkParameterization [FOLDER...] --ordering-comparison [--repeats N] [--only SUBSTRING]
+//                             (stage 2 with AMD against the default ordering, see CompareOrderings)
 #include "AreaPreservingMap.h"
 #include "BijectiveDiskMap.h"
 #include "Distortion.h"
 #include "MeshFileIO.h"
 #include "RicciFlow.h"
+#include "SparseSolver.h"
 #include "vtkParameterizationInput.h"
 
 #include "vtkAxis.h"
@@ -92,6 +95,9 @@ struct Options
   bool Cgal = true;
   unsigned CgalIterations = 15;
   int RefinementSteps = 10;
+  // Ordering comparison: stage 2 alternately with each fill-reducing ordering.
+  bool OrderingComparison = false;
+  int OrderingRepeats = 2;
   // Scaling mode.
   std::string ScalingMesh;
   std::string ScalingRun;
@@ -837,12 +843,75 @@ int Scaling(const Options& options, const char* self)
   return 0;
 }
 
+/// --ordering-comparison: stage 1 once, then stage 2 (the filter's settings)
+/// alternately with the refinement's factorizations ordered by AMD and by
+/// nested dissection (the default; AMD too when METIS is not built in), `repeats` times each in A B
+/// B A ... order, so that both see the same machine load. One Markdown row per mesh: median seconds
+/// of each, their ratio, the area-ratio std of each and how far the two maps lie apart.
+std::string CompareOrderings(const fs::path& path, const Options& options)
+{
+  const std::string name = path.stem().string();
+  vtkParameterizationInput prepared;
+  std::string note;
+  Phases phases;
+  if (!ReadAndPrepare(path, &prepared, &note, &phases))
+  {
+    return "| " + name + " | " + note + " |\n";
+  }
+  const TriangleMesh& mesh = prepared.Mesh;
+  RicciFlowOptions flowOptions;
+  flowOptions.Scheme = options.Scheme;
+  flowOptions.ExteriorLoop = 0;
+  RicciFlowResult flow;
+  TransportStart start;
+  if (!ComputeCircleDomainMap(mesh, prepared.Loops, flowOptions, &flow).Ok() ||
+    !ComputeTransportStart(mesh, prepared.Loops, flow.ExteriorLoop, flow.UV, &start).Ok())
+  {
+    return "| " + name + " | stage 1 or the transport start failed |\n";
+  }
+  const SparseOrdering orderings[2] = { SparseOrdering::MinimumDegree,
+    SparseOrdering::NestedDissection };
+  std::vector<double> seconds[2];
+  AreaPreservingResult maps[2];
+  for (int r = 0; r < 2 * options.OrderingRepeats; ++r)
+  {
+    const int which = (r % 4 == 0 || r % 4 == 3) ? 0 : 1;
+    OMTOptions omtOptions;
+    omtOptions.RefinementOrdering = orderings[which];
+    AreaPreservingResult map;
+    if (!ComputeAreaPreservingMap(mesh, start.UV, prepared.Loops, flow.ExteriorLoop,
+          start.HoleCenters, start.HoleRadii, Eigen::VectorXd(), {}, omtOptions, &map,
+          options.RefinementSteps == 0, options.RefinementSteps)
+           .Ok())
+    {
+      return "| " + name + " | stage 2 failed |\n";
+    }
+    seconds[which].push_back(map.Seconds);
+    maps[which] = std::move(map);
+  }
+  auto median = [](std::vector<double> values)
+  {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  };
+  const double amd = median(seconds[0]), nested = median(seconds[1]);
+  const double apart = (maps[0].UV - maps[1].UV).rowwise().norm().maxCoeff();
+  return "| " + name + " | " + std::to_string(mesh.F.rows()) + " | " + Fixed(amd, 2) + " | " +
+    Fixed(nested, 2) + " | " + Fixed(amd / nested, 2) + " | " + Fixed(maps[0].AreaRatioStd, 4) +
+    " | " + Fixed(maps[1].AreaRatioStd, 4) + " | " + std::to_string(maps[0].InvertedFaces) + " / " +
+    std::to_string(maps[1].InvertedFaces) + " | " + Scientific(apart) + " |\n";
+}
+
 int Usage(const char* program)
 {
   std::cerr << "usage: " << program
             << " [FOLDER...] [--markdown FILE] [--figures DIR]"
                " [--scheme vertex-scaling|circle-packing] [--only SUBSTRING] [--no-cgal]"
                " [--cgal-iterations N] [--refinement-steps N]\n"
+               "       "
+            << program
+            << " [FOLDER...] --ordering-comparison [--repeats N] [--only SUBSTRING]\n"
                "       "
             << program << " --scaling MESH [--levels 0,1,2,3] [--work DIR] [--markdown FILE]\n";
   return 2;
@@ -887,6 +956,14 @@ int main(int argc, char* argv[])
     else if (arg == "--refinement-steps" && hasValue)
     {
       options.RefinementSteps = std::max(0, std::atoi(argv[++i]));
+    }
+    else if (arg == "--ordering-comparison")
+    {
+      options.OrderingComparison = true;
+    }
+    else if (arg == "--repeats" && hasValue)
+    {
+      options.OrderingRepeats = std::max(1, std::atoi(argv[++i]));
     }
     else if (arg == "--no-cgal")
     {
@@ -969,6 +1046,27 @@ int main(int argc, char* argv[])
   }
   std::sort(meshes.begin(), meshes.end(),
     [](const fs::path& a, const fs::path& b) { return a.filename() < b.filename(); });
+  if (options.OrderingComparison)
+  {
+    std::string table = "| mesh | faces | AMD s | " +
+      std::string(SparseCholeskySolver::HasNestedDissection()
+          ? "nested dissection"
+          : "nested dissection (AMD: no METIS)") +
+      " s | ratio | std AMD | std ND | inverted | max distance of the maps |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---|---:|\n";
+    std::cout << table << std::flush;
+    for (const fs::path& path : meshes)
+    {
+      const std::string line = CompareOrderings(path, options);
+      std::cout << line << std::flush;
+      table += line;
+    }
+    if (!options.Markdown.empty())
+    {
+      std::ofstream(options.Markdown) << table;
+    }
+    return 0;
+  }
   std::string table = Header();
   std::vector<std::string> figures;
   std::cout << table << std::flush;

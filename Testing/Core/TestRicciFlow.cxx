@@ -9,7 +9,6 @@
 #include "IntrinsicTriangulation.h"
 #include "MeshTopology.h"
 #include "RicciFlow.h"
-#include "SparseSolver.h"
 #include "SyntheticMeshes.h"
 #include "TriangleMesh.h"
 
@@ -531,51 +530,4 @@ TEST(RicciFlow, FitCircleRecoversCircle)
   EXPECT_NEAR(center.x(), 2.0, 1e-12);
   EXPECT_NEAR(center.y(), -1.0, 1e-12);
   EXPECT_NEAR(radius, 0.5, 1e-12);
-}
-
-// The solver analyses a pattern once and reuses it; a gauge pin makes a
-// Laplacian solvable.
-TEST(SparseCholeskySolver, ReusesAnalysisAndFixesGauge)
-{
-  const int n = 50;
-  auto laplacian = [n](double w, bool extra)
-  {
-    std::vector<Eigen::Triplet<double>> t;
-    for (int i = 0; i + 1 < n; ++i)
-    {
-      t.emplace_back(i + 1, i, -w);
-      t.emplace_back(i, i, w);
-      t.emplace_back(i + 1, i + 1, w);
-    }
-    if (extra)
-    {
-      t.emplace_back(n - 1, 1, -w);
-      t.emplace_back(1, 1, w);
-      t.emplace_back(n - 1, n - 1, w);
-    }
-    Eigen::SparseMatrix<double> A(n, n);
-    A.setFromTriplets(t.begin(), t.end());
-    return A;
-  };
-  SparseCholeskySolver solver;
-  solver.SetPinned({ 0 });
-  Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, 0.0, 1.0);
-  x = x.array().square();
-  for (double w : { 1.0, 2.5 })
-  {
-    const Eigen::SparseMatrix<double> A = laplacian(w, false);
-    ASSERT_TRUE(solver.Factorize(A).Ok());
-    Eigen::SparseMatrix<double> full = A;
-    full = Eigen::SparseMatrix<double>(A.selfadjointView<Eigen::Lower>());
-    const Eigen::VectorXd b = full * x;
-    const Eigen::VectorXd y = solver.Solve(b).col(0);
-    EXPECT_LT((y - x).cwiseAbs().maxCoeff(), 1e-10);
-  }
-  EXPECT_EQ(solver.NumberOfAnalyses(), 1);
-  EXPECT_EQ(solver.NumberOfFactorizations(), 2);
-  ASSERT_TRUE(solver.Factorize(laplacian(1.0, true)).Ok());
-  EXPECT_EQ(solver.NumberOfAnalyses(), 2);
-  // Without a pin the Laplacian is singular.
-  SparseCholeskySolver unpinned;
-  EXPECT_FALSE(unpinned.Factorize(laplacian(1.0, false)).Ok());
 }

@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// SparseCholeskySolver: analysis reuse, the gauge pin, and the fill-reducing
+// orderings (nested dissection against AMD) on mesh-like graphs.
+#include "SparseSolver.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/SparseCore>
+
+#include <vector>
+
+using namespace omtparam;
+
+namespace
+{
+
+/// Lower triangle of L + shift I for the graph Laplacian L of a triangulated
+/// k by k grid (each quad split by one diagonal, valence 6 inside, as on a
+/// mesh), with each node expanded to a `block` by `block` block coupled by
+/// [2 1; 1 2] (block 2: the x and y unknowns of the face-area refinement).
+Eigen::SparseMatrix<double> GridMatrix(int k, int block, double shift)
+{
+  const int nodes = k * k;
+  std::vector<Eigen::Triplet<double>> t;
+  auto couple = [&](int a, int b, double w)
+  {
+    for (int p = 0; p < block; ++p)
+    {
+      for (int q = 0; q < block; ++q)
+      {
+        const double c = w * (p == q ? 2.0 : 1.0);
+        const int row = a * block + p, column = b * block + q;
+        if (row >= column)
+        {
+          t.emplace_back(row, column, c);
+        }
+      }
+    }
+  };
+  auto edge = [&](int a, int b)
+  {
+    couple(std::max(a, b), std::min(a, b), -1.0);
+    couple(a, a, 1.0);
+    couple(b, b, 1.0);
+  };
+  for (int i = 0; i < k; ++i)
+  {
+    for (int j = 0; j < k; ++j)
+    {
+      const int v = i * k + j;
+      if (j + 1 < k)
+      {
+        edge(v, v + 1);
+      }
+      if (i + 1 < k)
+      {
+        edge(v, v + k);
+      }
+      if (i + 1 < k && j + 1 < k)
+      {
+        edge(v, v + k + 1);
+      }
+      couple(v, v, shift);
+    }
+  }
+  Eigen::SparseMatrix<double> A(nodes * block, nodes * block);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+/// Solves A x = A x0 with the ordering; returns x (and the factor's fill).
+Eigen::VectorXd SolveWith(const Eigen::SparseMatrix<double>& lower, SparseOrdering ordering,
+  const Eigen::VectorXd& x0, Eigen::Index* fill)
+{
+  SparseCholeskySolver solver;
+  solver.SetOrdering(ordering);
+  EXPECT_TRUE(solver.Factorize(lower).Ok());
+  *fill = solver.FactorNonZeros();
+  const Eigen::SparseMatrix<double> full(lower.selfadjointView<Eigen::Lower>());
+  return solver.Solve(full * x0).col(0);
+}
+
+} // namespace
+
+// The solver analyses a pattern once and reuses it; a gauge pin makes a
+// Laplacian solvable.
+TEST(SparseCholeskySolver, ReusesAnalysisAndFixesGauge)
+{
+  const int n = 50;
+  auto laplacian = [n](double w, bool extra)
+  {
+    std::vector<Eigen::Triplet<double>> t;
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      t.emplace_back(i + 1, i, -w);
+      t.emplace_back(i, i, w);
+      t.emplace_back(i + 1, i + 1, w);
+    }
+    if (extra)
+    {
+      t.emplace_back(n - 1, 1, -w);
+      t.emplace_back(1, 1, w);
+      t.emplace_back(n - 1, n - 1, w);
+    }
+    Eigen::SparseMatrix<double> A(n, n);
+    A.setFromTriplets(t.begin(), t.end());
+    return A;
+  };
+  SparseCholeskySolver solver;
+  solver.SetPinned({ 0 });
+  Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, 0.0, 1.0);
+  x = x.array().square();
+  for (double w : { 1.0, 2.5 })
+  {
+    const Eigen::SparseMatrix<double> A = laplacian(w, false);
+    ASSERT_TRUE(solver.Factorize(A).Ok());
+    Eigen::SparseMatrix<double> full = A;
+    full = Eigen::SparseMatrix<double>(A.selfadjointView<Eigen::Lower>());
+    const Eigen::VectorXd b = full * x;
+    const Eigen::VectorXd y = solver.Solve(b).col(0);
+    EXPECT_LT((y - x).cwiseAbs().maxCoeff(), 1e-10);
+  }
+  EXPECT_EQ(solver.NumberOfAnalyses(), 1);
+  EXPECT_EQ(solver.NumberOfFactorizations(), 2);
+  ASSERT_TRUE(solver.Factorize(laplacian(1.0, true)).Ok());
+  EXPECT_EQ(solver.NumberOfAnalyses(), 2);
+  // Without a pin the Laplacian is singular.
+  SparseCholeskySolver unpinned;
+  EXPECT_FALSE(unpinned.Factorize(laplacian(1.0, false)).Ok());
+  // A new ordering is a new analysis.
+  solver.SetOrdering(SparseOrdering::NestedDissection);
+  ASSERT_TRUE(solver.Factorize(laplacian(1.0, true)).Ok());
+  EXPECT_EQ(solver.NumberOfAnalyses(), 3);
+}
+
+// Both orderings solve the same mesh-like systems to rounding, scalar and in
+// 2 by 2 blocks (where the pairs are ordered as one graph node); with METIS
+// the nested dissection leaves less fill than AMD: measured 6 % less on this
+// regular 200 x 200 grid (AMD is near its best on regular grids), 15 % on the
+// real meshes at 100k faces (Documentation/AlgorithmNotes-OMT.md).
+TEST(SparseCholeskySolver, NestedDissectionSolvesWithLessFill)
+{
+  for (int block : { 1, 2 })
+  {
+    const Eigen::SparseMatrix<double> A = GridMatrix(200, block, 1e-3);
+    const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0).array().sin();
+    Eigen::Index fillAMD = 0, fillNested = 0;
+    const Eigen::VectorXd xAMD = SolveWith(A, SparseOrdering::MinimumDegree, x0, &fillAMD);
+    const Eigen::VectorXd xNested = SolveWith(A, SparseOrdering::NestedDissection, x0, &fillNested);
+    EXPECT_LT((xAMD - x0).cwiseAbs().maxCoeff(), 1e-8) << "block " << block;
+    EXPECT_LT((xNested - x0).cwiseAbs().maxCoeff(), 1e-8) << "block " << block;
+    if (SparseCholeskySolver::HasNestedDissection())
+    {
+      EXPECT_LT(static_cast<double>(fillNested), 0.97 * static_cast<double>(fillAMD))
+        << "block " << block << ": nested dissection " << fillNested << ", AMD " << fillAMD;
+    }
+    else
+    {
+      EXPECT_EQ(fillNested, fillAMD);
+    }
+  }
+}
+
+// Below 2000 graph nodes NestedDissection is AMD: the same factor, the same bits.
+TEST(SparseCholeskySolver, SmallSystemsKeepMinimumDegree)
+{
+  const Eigen::SparseMatrix<double> A = GridMatrix(30, 2, 1e-3); // 900 nodes, 1800 unknowns
+  const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(A.rows(), 0.0, 1.0);
+  Eigen::Index fillAMD = 0, fillNested = 0;
+  const Eigen::VectorXd xAMD = SolveWith(A, SparseOrdering::MinimumDegree, x0, &fillAMD);
+  const Eigen::VectorXd xNested = SolveWith(A, SparseOrdering::NestedDissection, x0, &fillNested);
+  EXPECT_EQ(fillNested, fillAMD);
+  EXPECT_EQ((xAMD - xNested).cwiseAbs().maxCoeff(), 0.0);
+}
