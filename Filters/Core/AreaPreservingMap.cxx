@@ -242,6 +242,44 @@ int CountOutsideDisk(const Eigen::MatrixXd& UV)
 /// refinement passes move (ComputeAreaPreservingMap).
 constexpr int ExtraPassRings = 4;
 
+/// On meshes of LocalSlidingPassFaces faces or more the sliding refinement
+/// pass (the second) moves only the vertices within LocalPassRings rings of
+/// the faces more than SlidingPassResidual off their targets (relative) and
+/// of the faces on a boundary loop; the rest stays where the first pass left
+/// it. Measured against the whole-mesh pass (both with the nested-dissection
+/// ordering), one run each: hand_disk 19.9 -> 16.4 s (std 0.0164 -> 0.0167,
+/// max 1.64 -> 1.59; about three quarters of its vertices move),
+/// aphrodite_disk 16.5 -> 13.8 s (0.0036 -> 0.0038, max 1.27 -> 1.18; a
+/// third move). On the smaller meshes it saved under a second, and where the
+/// second pass lowers many small residuals the std ended higher
+/// (face_alex_3holes 0.0009 -> 0.0016, lion_face_5holes 0.0011 -> 0.0018,
+/// colon_caecum 0.0082 -> 0.0123, the paraboloid test 0.0010 -> 0.0021), so
+/// they keep the whole-mesh pass (Documentation/AlgorithmNotes-OMT.md).
+constexpr Eigen::Index LocalSlidingPassFaces = 50000;
+constexpr double SlidingPassResidual = 0.01;
+constexpr int LocalPassRings = 3;
+
+/// Flags of the vertices a local refinement pass holds: all but those within
+/// `rings` rings of the faces f with moves(f).
+///   F  #F by 3, vertexRings  VertexRings(#V, F)
+///   returns #V flags (true: frozen)
+template <typename FaceTest>
+std::vector<bool> FrozenOutsideFaces(const Eigen::MatrixXi& F,
+  const std::vector<std::vector<int>>& vertexRings, int rings, const FaceTest& moves)
+{
+  std::vector<int> faces;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  {
+    if (moves(f))
+    {
+      faces.push_back(static_cast<int>(f));
+    }
+  }
+  std::vector<bool> frozen = FaceNeighbourhood(F, faces, vertexRings, rings);
+  frozen.flip();
+  return frozen;
+}
+
 /// Face-area refinement (see the .cxx header comment): Levenberg-Marquardt on
 /// the relative face-area residuals r_f = (A_f(x) - T_f) / T_f, starting from
 /// the OMT placement. Exterior-loop vertices stay fixed, or, with
@@ -1061,8 +1099,24 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     // steps slide the loop far): measured std with the fixed-then-sliding
     // passes colon_caecum 0.95 -> 0.0038, colon_splenic 0.042 -> 0.0019,
     // hand_disk 0.027 -> 0.021, the other meshes equal or lower.
+    // On large meshes only the vertices within LocalPassRings rings of the
+    // faces still more than SlidingPassResidual off their targets, or on a
+    // boundary loop, move in it, and the factorizations shrink with them
+    // (see the constants).
+    std::vector<bool> slidingFrozen;
+    if (mesh3d.F.rows() >= LocalSlidingPassFaces)
+    {
+      const Eigen::ArrayXd residual =
+        SignedFaceAreas2D(uv, mesh3d.F).array() / faceTargets.array() - 1.0;
+      slidingFrozen = FrozenOutsideFaces(mesh3d.F, rings, LocalPassRings,
+        [&](Eigen::Index f)
+        {
+          return std::abs(residual(f)) > SlidingPassResidual || onBoundary[mesh3d.F(f, 0)] ||
+            onBoundary[mesh3d.F(f, 1)] || onBoundary[mesh3d.F(f, 2)];
+        });
+    }
     steps += RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets,
-      faceAreaRefinementSteps, options.RefinementOrdering, uv);
+      faceAreaRefinementSteps, options.RefinementOrdering, uv, slidingFrozen);
     // More passes while some face is still over 1.8 times its target, none
     // is inverted (then more passes do not help: colon_rectosigmoid) and the
     // passes still move: measured (10 steps per pass) max area ratio
@@ -1079,16 +1133,8 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
       {
         break;
       }
-      std::vector<int> far;
-      for (Eigen::Index f = 0; f < mesh3d.F.rows(); ++f)
-      {
-        if (ratio(f) > 1.5)
-        {
-          far.push_back(static_cast<int>(f));
-        }
-      }
-      std::vector<bool> frozen = FaceNeighbourhood(mesh3d.F, far, rings, ExtraPassRings);
-      frozen.flip();
+      const std::vector<bool> frozen = FrozenOutsideFaces(
+        mesh3d.F, rings, ExtraPassRings, [&](Eigen::Index f) { return ratio(f) > 1.5; });
       const int more = RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets,
         faceAreaRefinementSteps, options.RefinementOrdering, uv, frozen);
       steps += more;
