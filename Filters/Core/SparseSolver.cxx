@@ -148,7 +148,19 @@ struct SparseCholeskySolver::Internals
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>
     MinimumDegreeLDLT;
 
-  bool UsesMinimumDegree() const { return this->Ordering == SparseOrdering::MinimumDegree; }
+  /// Calls function(factorization) on the one of the current ordering.
+  template <typename Function>
+  decltype(auto) WithLDLT(Function&& function)
+  {
+    return this->Ordering == SparseOrdering::MinimumDegree ? function(this->MinimumDegreeLDLT)
+                                                           : function(this->NestedDissectionLDLT);
+  }
+  template <typename Function>
+  decltype(auto) WithLDLT(Function&& function) const
+  {
+    return this->Ordering == SparseOrdering::MinimumDegree ? function(this->MinimumDegreeLDLT)
+                                                           : function(this->NestedDissectionLDLT);
+  }
 
   void BuildMaps(Eigen::Index n)
   {
@@ -237,38 +249,24 @@ Status SparseCholeskySolver::Factorize(const Eigen::SparseMatrix<double>& A, dou
     std::equal(d.InnerIndex.begin(), d.InnerIndex.end(), R.innerIndexPtr());
   if (!samePattern)
   {
-    if (d.UsesMinimumDegree())
-    {
-      d.MinimumDegreeLDLT.analyzePattern(R);
-    }
-    else
-    {
-      d.NestedDissectionLDLT.analyzePattern(R);
-    }
+    d.WithLDLT([&](auto& ldlt) { ldlt.analyzePattern(R); });
     d.OuterIndex.assign(R.outerIndexPtr(), R.outerIndexPtr() + m + 1);
     d.InnerIndex.assign(R.innerIndexPtr(), R.innerIndexPtr() + R.nonZeros());
     d.Analysed = true;
     ++d.Analyses;
   }
-  Eigen::ComputationInfo info;
-  if (d.UsesMinimumDegree())
-  {
-    d.MinimumDegreeLDLT.factorize(R);
-    info = d.MinimumDegreeLDLT.info();
-  }
-  else
-  {
-    d.NestedDissectionLDLT.factorize(R);
-    info = d.NestedDissectionLDLT.info();
-  }
+  const Eigen::ComputationInfo info = d.WithLDLT(
+    [&](auto& ldlt)
+    {
+      ldlt.factorize(R);
+      return ldlt.info();
+    });
   ++d.Factorizations;
   if (info != Eigen::Success)
   {
     return Status(StatusCode::NumericalFailure, "sparse Cholesky factorization failed");
   }
-  d.MinimumPivot = m == 0   ? 1.0
-    : d.UsesMinimumDegree() ? d.MinimumDegreeLDLT.vectorD().minCoeff()
-                            : d.NestedDissectionLDLT.vectorD().minCoeff();
+  d.MinimumPivot = m == 0 ? 1.0 : d.WithLDLT([](auto& ldlt) { return ldlt.vectorD().minCoeff(); });
   if (!(d.MinimumPivot > 0.0))
   {
     return Status(StatusCode::NumericalFailure,
@@ -293,9 +291,8 @@ Eigen::MatrixXd SparseCholeskySolver::Solve(const Eigen::MatrixXd& b) const
   {
     rb.row(i) = b.row(d.Full[static_cast<size_t>(i)]);
   }
-  const Eigen::MatrixXd rx = d.UsesMinimumDegree()
-    ? Eigen::MatrixXd(d.MinimumDegreeLDLT.solve(rb))
-    : Eigen::MatrixXd(d.NestedDissectionLDLT.solve(rb));
+  const Eigen::MatrixXd rx =
+    d.WithLDLT([&](const auto& ldlt) { return Eigen::MatrixXd(ldlt.solve(rb)); });
   for (Eigen::Index i = 0; i < m; ++i)
   {
     x.row(d.Full[static_cast<size_t>(i)]) = rx.row(i);
@@ -329,8 +326,7 @@ Eigen::Index SparseCholeskySolver::FactorNonZeros() const
   {
     return 0;
   }
-  return d.UsesMinimumDegree() ? d.MinimumDegreeLDLT.matrixL().nestedExpression().nonZeros()
-                               : d.NestedDissectionLDLT.matrixL().nestedExpression().nonZeros();
+  return d.WithLDLT([](const auto& ldlt) { return ldlt.matrixL().nestedExpression().nonZeros(); });
 }
 
 int SparseCholeskySolver::NumberOfAnalyses() const
