@@ -199,29 +199,31 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
     }
     const Eigen::VectorXd direction = solver.Solve(targetAreas - diagram.CellAreas).col(0);
 
-    // Damping (KMT 2019): halve until no cell falls below epsilon and the
-    // residual decreases by the factor (1 - t/2). The first trial is 4x the
-    // last accepted step (capped at 1): in the early phase of clustered sites
-    // the accepted steps grow from ~1e-17 by about that factor per Newton
-    // step, and starting every line search at 1 cost ~50 diagrams each.
-    double step = std::min(1.0, 4.0 * lastStep);
-    DiskPowerDiagram trial;
-    Eigen::VectorXd trialWeights, trialWeightsLow;
-    for (int halving = 0;; ++halving)
+    // Damping (KMT 2019): a step t is accepted when no cell falls below
+    // epsilon and the residual decreases by the factor (1 - t/2). The first
+    // trial is 4x the last accepted step (capped at 1): in the early phase of
+    // clustered sites the accepted steps grow from ~1e-17 by about that
+    // factor per Newton step (first trials of 16x and 64x cost more rejected
+    // diagrams than they saved steps: amoeba_annulus, colon_descending,
+    // hand_disk, aphrodite_disk). Three halvings follow; if they fail, the
+    // step is searched on its exponent: down by 2^-8 until accepted, then
+    // bisected back up to within a factor 2 of a rejected one. That finds the
+    // step of plain halving (when acceptance is monotone in t) in ~10
+    // diagrams instead of up to 57, the first step from a compressed
+    // conformal map (amoeba_annulus: 56 halvings).
+    const double first = std::min(1.0, 4.0 * lastStep);
+    DiskPowerDiagram trial, best;
+    Eigen::VectorXd trialWeights, trialWeightsLow, bestWeights, bestWeightsLow;
+    double bestResidual = 0.0;
+    auto accepts = [&](int exponent)
     {
-      if (halving > 60)
-      {
-        finish(iteration, error);
-        return Status(StatusCode::NumericalFailure,
-          "OMT: the damped Newton line search failed at step " + std::to_string(iteration) +
-            " (largest relative cell-area error " + Format(error) + ")");
-      }
+      const double step = std::ldexp(first, -exponent);
       AddDoubleDouble(weights, weightsLow, 2.0 * step * direction, &trialWeights, &trialWeightsLow);
       status = ComputeDiskPowerDiagram(
         sites, trialWeights, trialWeightsLow, &trial, options.NumberOfThreads);
       if (!status.Ok())
       {
-        return status;
+        return false;
       }
       const double trialResidual = (trial.CellAreas - targetAreas).norm();
       // The l2 test of KMT is blind to cells far smaller than the largest
@@ -232,16 +234,49 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
         MaxRelativeError(trial.CellAreas, targetAreas) <= (1.0 - 0.5 * step) * error;
       if (trial.CellAreas.minCoeff() >= epsilon && decreases)
       {
-        residual = trialResidual;
-        lastStep = step;
-        break;
+        std::swap(best, trial);
+        bestWeights.swap(trialWeights);
+        bestWeightsLow.swap(trialWeightsLow);
+        bestResidual = trialResidual;
+        return true;
       }
-      step *= 0.5;
       ++result->StepHalvings;
+      return false;
+    };
+    constexpr int LowestExponent = 60;
+    int accepted = -1;
+    int rejected = -1;
+    for (int exponent = 0; exponent <= 3 && accepted < 0 && status.Ok(); ++exponent)
+    {
+      (accepts(exponent) ? accepted : rejected) = exponent;
     }
-    weights.swap(trialWeights);
-    weightsLow.swap(trialWeightsLow);
-    diagram = std::move(trial);
+    for (int exponent = 11; accepted < 0 && exponent <= LowestExponent + 7 && status.Ok();
+         exponent += 8)
+    {
+      (accepts(std::min(exponent, LowestExponent)) ? accepted : rejected) =
+        std::min(exponent, LowestExponent);
+    }
+    while (accepted > rejected + 1 && status.Ok())
+    {
+      const int middle = (accepted + rejected) / 2;
+      (accepts(middle) ? accepted : rejected) = middle;
+    }
+    if (!status.Ok())
+    {
+      return status;
+    }
+    if (accepted < 0)
+    {
+      finish(iteration, error);
+      return Status(StatusCode::NumericalFailure,
+        "OMT: the damped Newton line search failed at step " + std::to_string(iteration) +
+          " (largest relative cell-area error " + Format(error) + ")");
+    }
+    residual = bestResidual;
+    lastStep = std::ldexp(first, -accepted);
+    weights.swap(bestWeights);
+    weightsLow.swap(bestWeightsLow);
+    diagram = std::move(best);
     error = MaxRelativeError(diagram.CellAreas, targetAreas);
   }
   if (options.Progress)

@@ -70,7 +70,7 @@ struct OMTResult
   DiskPowerDiagram Diagram;
   /// Newton steps taken (0 if the initial Voronoi diagram already fits).
   int Iterations = 0;
-  /// Step halvings over all Newton steps (0 = pure Newton).
+  /// Rejected line-search trials (power diagrams) over all Newton steps (0 = pure Newton).
   int StepHalvings = 0;
   /// Final max_i |A_i - nu_i| / nu_i.
   double MaxRelativeAreaError = 0.0;
