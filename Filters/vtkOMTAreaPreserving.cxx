@@ -346,6 +346,8 @@ int vtkOMTAreaPreserving::RequestData(
   AddFieldValue(output, "AreaRatioWithin10Percent", result.FractionWithin10Percent);
   AddFieldValue(output, "InvertedFaces", result.InvertedFaces);
   AddFieldValue(output, "InvertedHoles", invertedHoles);
+  AddFieldValue(output, "HoleOutlineLargestTurn", result.HoleOutlineLargestTurn);
+  AddFieldValue(output, "HoleOutlineSharpTurnFraction", result.HoleOutlineSharpTurnFraction);
   AddFieldValue(output, "EnlargedHoles", result.EnlargedHoles);
   AddFieldValue(output, "OMTRefinementSteps", result.RefinementSteps);
   AddFieldValue(output, "OMTBiasCorrectionSkipped", result.BiasCorrectionSkipped ? 1.0 : 0.0);

@@ -259,6 +259,18 @@ constexpr Eigen::Index LocalSlidingPassFaces = 50000;
 constexpr double SlidingPassResidual = 0.01;
 constexpr int LocalPassRings = 3;
 
+/// Weight of the inner-loop smoothness residuals of the refinement (see
+/// RefineFaceAreas). The inner-loop vertices move freely, and a loop vertex
+/// whose move changes no face area much (one face on the hole, or a motion
+/// along its opposite edge) drifted into spikes: before, 27-33 % of the hole
+/// vertices of lion_face_5holes and amoeba_annulus turned by more than 90
+/// degrees (up to 179), 0.8 % with 0.1. Measured std (before -> 0.1):
+/// lion_face_5holes 0.0011 -> 0.0014, face_alex_3holes 0.0009 -> 0.0010,
+/// amoeba_annulus 0.0257 -> 0.0246, colon_caecum 0.0082 -> 0.0173; 0.3
+/// smoothed more and cost more (caecum 0.0193, lion 0.0024), and the normal
+/// component alone left the vertices that double back along the outline.
+constexpr double LoopSmoothnessWeight = 0.1;
+
 /// Flags of the vertices a local refinement pass holds: all but those within
 /// `rings` rings of the faces f with moves(f).
 ///   F  #F by 3, vertexRings  VertexRings(#V, F)
@@ -297,6 +309,8 @@ std::vector<bool> FrozenOutsideFaces(const Eigen::MatrixXi& F,
 ///   exteriorLoop  vertices on the unit circle
 ///   slideExteriorLoop  whether they may move along it
 ///   holes  inner loops (clockwise), holeTargets  their positive target areas
+///   innerLoops  every inner loop, held or free: its outline is kept smooth
+///         (LoopSmoothnessWeight)
 ///   maximumSteps  accepted steps at most
 ///   ordering  of the sparse factorizations (OMTOptions::RefinementOrdering)
 ///   UV  #V by 2, refined in place
@@ -305,8 +319,8 @@ std::vector<bool> FrozenOutsideFaces(const Eigen::MatrixXi& F,
 int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   const std::vector<int>& exteriorLoop, bool slideExteriorLoop,
   const std::vector<std::vector<int>>& holes, const std::vector<double>& holeTargets,
-  int maximumSteps, SparseOrdering ordering, Eigen::MatrixXd& UV,
-  const std::vector<bool>& frozen = {})
+  const std::vector<std::vector<int>>& innerLoops, int maximumSteps, SparseOrdering ordering,
+  Eigen::MatrixXd& UV, const std::vector<bool>& frozen = {})
 {
   const int nv = static_cast<int>(UV.rows());
   const Eigen::Index m = F.rows();
@@ -315,6 +329,21 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   // w_h r_h; inner loops run clockwise, so the hole's area is minus the loop's.
   auto holeResidual = [&](const Eigen::MatrixXd& X, std::size_t h)
   { return holeWeight(h) * (-LoopSignedArea2D(X, holes[h]) - holeTargets[h]) / holeTargets[h]; };
+  // Smoothness of the inner loops: LoopSmoothnessWeight / h times the offset
+  // of each loop vertex from the midpoint of its two loop neighbours, h the
+  // loop's mean edge length at the start of the pass (so the residuals are
+  // linear in the positions).
+  std::vector<double> loopWeights;
+  for (const std::vector<int>& loop : innerLoops)
+  {
+    double length = 0.0;
+    for (std::size_t t = 0; t < loop.size(); ++t)
+    {
+      length += (UV.row(loop[(t + 1) % loop.size()]) - UV.row(loop[t])).norm();
+    }
+    const double h = length / static_cast<double>(std::max<std::size_t>(1, loop.size()));
+    loopWeights.push_back(h > 0.0 ? LoopSmoothnessWeight / h : 0.0);
+  }
   auto energy = [&](const Eigen::MatrixXd& X, int* nonPositive)
   {
     const Eigen::VectorXd areas = SignedFaceAreas2D(X, F);
@@ -323,6 +352,16 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     for (std::size_t h = 0; h < holes.size(); ++h)
     {
       sum += holeResidual(X, h) * holeResidual(X, h);
+    }
+    for (std::size_t l = 0; l < innerLoops.size(); ++l)
+    {
+      const std::vector<int>& loop = innerLoops[l];
+      for (std::size_t t = 0; t < loop.size(); ++t)
+      {
+        const Eigen::RowVector2d midpoint = 0.5 *
+          (X.row(loop[(t + loop.size() - 1) % loop.size()]) + X.row(loop[(t + 1) % loop.size()]));
+        sum += (loopWeights[l] * (X.row(loop[t]) - midpoint)).squaredNorm();
+      }
     }
     return sum;
   };
@@ -407,6 +446,48 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
           if (index[a] > index[b])
           {
             triplets.emplace_back(index[a], index[b], g[a] * g[b]);
+          }
+        }
+      }
+    }
+    // Inner-loop smoothness rows, x and y apart: coefficients w, -w/2, -w/2
+    // on the vertex and its two loop neighbours.
+    for (std::size_t l = 0; l < innerLoops.size(); ++l)
+    {
+      const std::vector<int>& loop = innerLoops[l];
+      const double w = loopWeights[l];
+      for (std::size_t t = 0; t < loop.size(); ++t)
+      {
+        const int vertices[3] = { loop[t], loop[(t + loop.size() - 1) % loop.size()],
+          loop[(t + 1) % loop.size()] };
+        const double coefficients[3] = { w, -0.5 * w, -0.5 * w };
+        for (int d = 0; d < 2; ++d)
+        {
+          double residual = 0.0;
+          double g[3];
+          int index[3];
+          int count = 0;
+          for (int c = 0; c < 3; ++c)
+          {
+            const int v = vertices[c];
+            residual += coefficients[c] * UV(v, d);
+            if (!fixed[v] && !onCircle[v])
+            {
+              g[count] = coefficients[c];
+              index[count++] = column[v] + d;
+            }
+          }
+          for (int a = 0; a < count; ++a)
+          {
+            rhs(index[a]) -= g[a] * residual;
+            diagonal(index[a]) += g[a] * g[a];
+            for (int b = 0; b < count; ++b)
+            {
+              if (index[a] > index[b])
+              {
+                triplets.emplace_back(index[a], index[b], g[a] * g[b]);
+              }
+            }
           }
         }
       }
@@ -1060,8 +1141,15 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     const double inscribed = exteriorArea / Pi;
     const double meanFace = (exteriorArea - inscribed * targets.tail(numberOfHoles).sum()) /
       static_cast<double>(mesh3d.F.rows());
-    std::vector<std::vector<int>> holes;
+    std::vector<std::vector<int>> holes, innerLoops;
     std::vector<double> holeTargets;
+    for (int l = 0; l < numberOfLoops; ++l)
+    {
+      if (l != exteriorLoop)
+      {
+        innerLoops.push_back(loops[l]);
+      }
+    }
     double freeArea = exteriorArea;
     for (int l = 0, h = 0; l < numberOfLoops; ++l)
     {
@@ -1083,13 +1171,13 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     }
     faceTargets *= freeArea / faceTargets.sum();
     int steps = RefineFaceAreas(mesh3d.F, faceTargets, circle, false, holes, holeTargets,
-      faceAreaRefinementSteps, options.RefinementOrdering, uv);
+      innerLoops, faceAreaRefinementSteps, options.RefinementOrdering, uv);
     if ((SignedFaceAreas2D(uv, mesh3d.F).array() <= 0.0).any())
     {
       // Faces the refinement could not turn: untangle them, then let the
       // refinement restore the areas around them (it cannot invert a face).
       UntangleInvertedFaces(mesh3d.F, onBoundary, 100, uv);
-      steps += RefineFaceAreas(mesh3d.F, faceTargets, circle, false, holes, holeTargets,
+      steps += RefineFaceAreas(mesh3d.F, faceTargets, circle, false, holes, holeTargets, innerLoops,
         faceAreaRefinementSteps, options.RefinementOrdering, uv);
     }
     // Then the same with the exterior loop sliding along the circle: the
@@ -1115,7 +1203,7 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
             onBoundary[mesh3d.F(f, 1)] || onBoundary[mesh3d.F(f, 2)];
         });
     }
-    steps += RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets,
+    steps += RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets, innerLoops,
       faceAreaRefinementSteps, options.RefinementOrdering, uv, slidingFrozen);
     // More passes while some face is still over 1.8 times its target, none
     // is inverted (then more passes do not help: colon_rectosigmoid) and the
@@ -1136,7 +1224,7 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
       const std::vector<bool> frozen = FrozenOutsideFaces(
         mesh3d.F, rings, ExtraPassRings, [&](Eigen::Index f) { return ratio(f) > 1.5; });
       const int more = RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets,
-        faceAreaRefinementSteps, options.RefinementOrdering, uv, frozen);
+        innerLoops, faceAreaRefinementSteps, options.RefinementOrdering, uv, frozen);
       steps += more;
       if (more == 0)
       {
@@ -1170,13 +1258,27 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     }
   }
   result->HoleAreas.clear();
+  result->HoleOutlineLargestTurn = 0.0;
+  result->HoleOutlineSharpTurnFraction = 0.0;
+  std::size_t innerVertices = 0;
   for (int l = 0; l < numberOfLoops; ++l)
   {
     if (l != exteriorLoop)
     {
       // Inner loops run clockwise (surface on their left): negate.
       result->HoleAreas.push_back(-LoopSignedArea2D(result->UV, loops[l]));
+      const Eigen::VectorXd turns = LoopTurningAngles(result->UV, loops[l]);
+      if (turns.size() > 0)
+      {
+        result->HoleOutlineLargestTurn = std::max(result->HoleOutlineLargestTurn, turns.maxCoeff());
+      }
+      result->HoleOutlineSharpTurnFraction += static_cast<double>((turns.array() > 90.0).count());
+      innerVertices += loops[l].size();
     }
+  }
+  if (innerVertices > 0)
+  {
+    result->HoleOutlineSharpTurnFraction /= static_cast<double>(innerVertices);
   }
   result->Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // Never a silently wrong map: every vertex must be a finite point of the closed disk.

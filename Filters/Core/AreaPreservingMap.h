@@ -66,6 +66,11 @@ struct AreaPreservingResult
   int EnlargedHoles = 0;
   /// Area enclosed by each inner loop in UV, in input order with the exterior loop skipped.
   std::vector<double> HoleAreas;
+  /// Smoothness of the hole outlines: the largest turning angle (degrees)
+  /// over the inner-loop vertices, and the fraction of them turning by more
+  /// than 90 degrees (spikes). 0 without holes.
+  double HoleOutlineLargestTurn = 0.0;
+  double HoleOutlineSharpTurnFraction = 0.0;
   /// Newton steps, final max relative cell-area error and seconds of the OMT
   /// solve (Iterations: the transport itself; ReferenceIterations: the
   /// reference solve of the bias correction; SolverSeconds: both).

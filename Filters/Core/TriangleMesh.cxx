@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "TriangleMesh.h"
 
+#include <cmath>
+
 #include <Eigen/Geometry>
 
 namespace omtparam
@@ -84,6 +86,21 @@ double LoopSignedArea2D(const Eigen::MatrixXd& UV, const std::vector<int>& loop)
     area += 0.5 * (UV(a, 0) * UV(b, 1) - UV(a, 1) * UV(b, 0));
   }
   return area;
+}
+
+Eigen::VectorXd LoopTurningAngles(const Eigen::MatrixXd& UV, const std::vector<int>& loop)
+{
+  const std::size_t n = loop.size();
+  Eigen::VectorXd angles = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const Eigen::RowVector2d in = UV.row(loop[k]) - UV.row(loop[(k + n - 1) % n]);
+    const Eigen::RowVector2d out = UV.row(loop[(k + 1) % n]) - UV.row(loop[k]);
+    const double cross = in(0) * out(1) - in(1) * out(0);
+    angles(static_cast<Eigen::Index>(k)) =
+      std::abs(std::atan2(cross, in.dot(out))) * 180.0 / 3.14159265358979323846;
+  }
+  return angles;
 }
 
 } // namespace omtparam

@@ -39,6 +39,12 @@ Eigen::VectorXd SignedFaceAreas2D(const Eigen::MatrixXd& UV, const Eigen::Matrix
 ///   UV  #V by 2 positions, loop  vertex indices in order
 double LoopSignedArea2D(const Eigen::MatrixXd& UV, const std::vector<int>& loop);
 
+/// Turning angle of a closed planar loop at each of its vertices, in degrees:
+/// 0 where the outline goes straight on, 180 where it doubles back (a spike).
+///   UV  #V by 2 positions, loop  vertex indices in order
+///   returns loop.size() angles in [0, 180]
+Eigen::VectorXd LoopTurningAngles(const Eigen::MatrixXd& UV, const std::vector<int>& loop);
+
 /// One third of the area of the faces around each vertex (the paper's mu_k).
 ///   returns #V areas; vertices referenced by no face get 0
 Eigen::VectorXd VertexAreas(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);

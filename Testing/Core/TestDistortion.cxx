@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Distortion figures of a planar map: similarity, shear, inverted faces.
+// Distortion figures of a planar map: similarity, shear, inverted faces;
+// turning angles of a loop outline.
 #include "Distortion.h"
 #include "SyntheticMeshes.h"
+#include "TriangleMesh.h"
 
 #include <gtest/gtest.h>
 
@@ -42,4 +44,22 @@ TEST(Distortion, SimilarityShearAndInversion)
   EXPECT_GT(d.Area.InvertedFaces, 0);
   EXPECT_EQ(d.Area.InvertedFaces, (d.SigmaMin.array() < 0.0).count());
 }
+TEST(Distortion, LoopTurningAnglesSeeCornersAndSpikes)
+{
+  // A square turns by 90 degrees at each corner and not at the midpoints of its sides.
+  Eigen::MatrixXd square(8, 2);
+  square << 0, 0, 1, 0, 2, 0, 2, 1, 2, 2, 1, 2, 0, 2, 0, 1;
+  const Eigen::VectorXd turns = LoopTurningAngles(square, { 0, 1, 2, 3, 4, 5, 6, 7 });
+  for (int k = 0; k < 8; ++k)
+  {
+    EXPECT_NEAR(turns(k), k % 2 == 0 ? 90.0 : 0.0, 1e-12) << k;
+  }
+  // A spike: the outline goes out to vertex 2 and nearly straight back.
+  Eigen::MatrixXd spike(4, 2);
+  spike << 0, 0, 1, 0, 3, 0.01, 1, 1;
+  const Eigen::VectorXd spiky = LoopTurningAngles(spike, { 0, 1, 2, 3 });
+  EXPECT_GT(spiky(2), 150.0);
+  EXPECT_LE(spiky.maxCoeff(), 180.0);
+}
+
 } // namespace

@@ -2,7 +2,8 @@
 // Both stages through the VTK filters on every real poly-annulus in
 // ../shared/data/meshes, against issue 4's targets: the transport converges to
 // the tolerance in at most 50 Newton steps, no inverted face, per-face area
-// ratio std <= 0.04, max <= 2.0, at least 95 % of the faces within +-10 %.
+// ratio std <= 0.04, max <= 2.0, at least 95 % of the faces within +-10 %,
+// and hole outlines without spikes.
 #include "RealMeshFixture.h"
 
 #include "vtkDataArray.h"
@@ -69,7 +70,9 @@ TEST_P(RealMeshOMT, MeetsTheAreaTargets)
           << FieldValue(output, "InvertedFaces") << ", inverted holes "
           << FieldValue(output, "InvertedHoles") << ", std " << FieldValue(output, "AreaRatioStd")
           << ", max " << FieldValue(output, "AreaRatioMax") << ", within 10% "
-          << FieldValue(output, "AreaRatioWithin10Percent") << ", "
+          << FieldValue(output, "AreaRatioWithin10Percent") << ", hole vertices turning > 90 deg "
+          << FieldValue(output, "HoleOutlineSharpTurnFraction") << " (largest "
+          << FieldValue(output, "HoleOutlineLargestTurn") << "), "
           << FieldValue(output, "OMTSeconds") << " s";
   std::cout << name << ": " << figures.str() << "\n";
   const bool meetsTargets = ok && FieldValue(output, "OMTIterations") <= 50 &&
@@ -90,6 +93,11 @@ TEST_P(RealMeshOMT, MeetsTheAreaTargets)
   EXPECT_LE(FieldValue(output, "AreaRatioStd"), 0.04);
   EXPECT_LE(FieldValue(output, "AreaRatioMax"), 2.0);
   EXPECT_GE(FieldValue(output, "AreaRatioWithin10Percent"), 0.95);
+  // Hole outlines without spikes: before the loop smoothness term of the
+  // refinement 27-62 % of the hole vertices turned by more than 90 degrees
+  // on lion_face_5holes, amoeba_annulus and colon_descending (its hole is
+  // raised to the area floor), 0-4.6 % with it.
+  EXPECT_LE(FieldValue(output, "HoleOutlineSharpTurnFraction"), 0.1);
   // The conformal map is kept, the area-preserving one is the active TCoords.
   EXPECT_TRUE(output->GetPointData()->GetArray("ConformalTCoords"));
   ASSERT_TRUE(output->GetPointData()->GetTCoords());
