@@ -46,7 +46,7 @@ STATISTICS = [
     "OMTIterations", "OMTReferenceIterations", "OMTRefinementSteps", "OMTMaxRelativeAreaError",
     "OMTStartCollapsedFaces", "OMTBiasCorrectionSkipped", "OMTSeconds",
     "AreaRatioMean", "AreaRatioStd", "AreaRatioMax", "AreaRatioWithin10Percent",
-    "InvertedFaces", "InvertedHoles",
+    "InvertedFaces", "InvertedHoles", "HoleOutlineLargestTurn", "HoleOutlineSharpTurnFraction",
 ]
 COLUMNS = ["mesh", "rank", "points", "cells", "status", "message", "seconds"] + STATISTICS
 

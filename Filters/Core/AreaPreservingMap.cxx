@@ -409,6 +409,22 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     triplets.reserve(static_cast<std::size_t>(m) * 21 + static_cast<std::size_t>(unknowns));
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
     Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(unknowns);
+    // One residual row g (on the unknowns index) into J^T J (lower triangle) and -J^T r.
+    auto addRow = [&](const double* g, const int* index, int count, double residual)
+    {
+      for (int a = 0; a < count; ++a)
+      {
+        rhs(index[a]) -= g[a] * residual;
+        diagonal(index[a]) += g[a] * g[a];
+        for (int b = 0; b < count; ++b)
+        {
+          if (index[a] > index[b])
+          {
+            triplets.emplace_back(index[a], index[b], g[a] * g[b]);
+          }
+        }
+      }
+    };
     for (Eigen::Index f = 0; f < m; ++f)
     {
       const double residual = (areas(f) - targets(f)) / targets(f);
@@ -437,18 +453,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
           index[count++] = column[v] + 1;
         }
       }
-      for (int a = 0; a < count; ++a)
-      {
-        rhs(index[a]) -= g[a] * residual;
-        diagonal(index[a]) += g[a] * g[a];
-        for (int b = 0; b < count; ++b)
-        {
-          if (index[a] > index[b])
-          {
-            triplets.emplace_back(index[a], index[b], g[a] * g[b]);
-          }
-        }
-      }
+      addRow(g, index, count, residual);
     }
     // Inner-loop smoothness rows, x and y apart: coefficients w, -w/2, -w/2
     // on the vertex and its two loop neighbours.
@@ -477,18 +482,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
               index[count++] = column[v] + d;
             }
           }
-          for (int a = 0; a < count; ++a)
-          {
-            rhs(index[a]) -= g[a] * residual;
-            diagonal(index[a]) += g[a] * g[a];
-            for (int b = 0; b < count; ++b)
-            {
-              if (index[a] > index[b])
-              {
-                triplets.emplace_back(index[a], index[b], g[a] * g[b]);
-              }
-            }
-          }
+          addRow(g, index, count, residual);
         }
       }
     }
