@@ -167,6 +167,39 @@ inline double NormalizeAngle(double angle)
   }
   return angle >= TwoPi ? 0.0 : angle;
 }
+/// Sorts items by an integer key in [0, range) with a counting pass, then
+/// each key's bucket by `less`: for items whose order is (key, less), the
+/// order std::sort with that comparison gives, in O(n + range) plus the
+/// sorts of the buckets (about three items each here). The canonical order
+/// of the diagram's faces and edges took ~4 % of stage 2 at 100k faces as
+/// two std::sorts.
+///   items  changed in place, key(item) in [0, range)
+template <typename T, typename Key, typename Less>
+void BucketSort(std::vector<T>& items, int range, const Key& key, const Less& less)
+{
+  std::vector<int> start(static_cast<std::size_t>(range) + 1, 0);
+  for (const T& item : items)
+  {
+    ++start[static_cast<std::size_t>(key(item)) + 1];
+  }
+  for (int k = 0; k < range; ++k)
+  {
+    start[static_cast<std::size_t>(k) + 1] += start[static_cast<std::size_t>(k)];
+  }
+  std::vector<int> next(start.begin(), start.end() - 1);
+  std::vector<T> sorted(items.size());
+  for (const T& item : items)
+  {
+    sorted[static_cast<std::size_t>(next[static_cast<std::size_t>(key(item))]++)] = item;
+  }
+  for (int k = 0; k < range; ++k)
+  {
+    std::sort(sorted.begin() + start[static_cast<std::size_t>(k)],
+      sorted.begin() + start[static_cast<std::size_t>(k) + 1], less);
+  }
+  items.swap(sorted);
+}
+
 } // namespace
 
 Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
@@ -281,8 +314,10 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
       std::rotate(t.begin(), t.begin() + smallest, t.end());
       faceOrder[f] = static_cast<int>(f);
     }
-    std::sort(
-      faceOrder.begin(), faceOrder.end(), [&faces](int a, int b) { return faces[a] < faces[b]; });
+    BucketSort(
+      faceOrder, static_cast<int>(n),
+      [&faces](int f) { return faces[static_cast<std::size_t>(f)][0]; },
+      [&faces](int a, int b) { return faces[a] < faces[b]; });
     std::vector<int> faceRank(faces.size());
     std::vector<std::array<int, 3>> sortedFaces(faces.size());
     for (std::size_t r = 0; r < faceOrder.size(); ++r)
@@ -302,7 +337,8 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
         std::swap(edge.LeftFace, edge.RightFace);
       }
     }
-    std::sort(edges.begin(), edges.end(),
+    BucketSort(
+      edges, static_cast<int>(n), [](const PowerEdge& edge) { return edge.A; },
       [](const PowerEdge& a, const PowerEdge& b) { return a.A != b.A ? a.A < b.A : a.B < b.B; });
   }
   else if (rt.dimension() == 1)
