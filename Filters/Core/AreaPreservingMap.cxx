@@ -1137,13 +1137,6 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
       static_cast<double>(mesh3d.F.rows());
     std::vector<std::vector<int>> holes, innerLoops;
     std::vector<double> holeTargets;
-    for (int l = 0; l < numberOfLoops; ++l)
-    {
-      if (l != exteriorLoop)
-      {
-        innerLoops.push_back(loops[l]);
-      }
-    }
     double freeArea = exteriorArea;
     for (int l = 0, h = 0; l < numberOfLoops; ++l)
     {
@@ -1151,6 +1144,7 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
       {
         continue;
       }
+      innerLoops.push_back(loops[l]);
       const double target = inscribed * targets(nv + h++);
       if (target >= meanFace)
       {

@@ -167,6 +167,7 @@ inline double NormalizeAngle(double angle)
   }
   return angle >= TwoPi ? 0.0 : angle;
 }
+
 /// Sorts items by an integer key in [0, range) with a counting pass, then
 /// each key's bucket by `less`: for items whose order is (key, less), the
 /// order std::sort with that comparison gives, in O(n + range) plus the
