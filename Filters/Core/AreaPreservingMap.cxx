@@ -74,7 +74,6 @@ namespace omtparam
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 
 std::string Format(double value)
 {

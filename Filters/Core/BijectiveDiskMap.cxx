@@ -21,7 +21,6 @@ namespace omtparam
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 
 /// tan(theta / 2) of the corner at p between q and r (sin / (1 + cos), exact
 /// for needles; infinite for a flat corner).
@@ -615,7 +614,7 @@ Status ComputeTransportStart(const TriangleMesh& mesh, const std::vector<std::ve
       // The hole is a star-shaped polygon round its virtual centre: its area
       // sets the hole's mass.
       center = bijectiveCenters[start->HoleCenters.size()];
-      radius = std::sqrt(std::abs(LoopSignedArea2D(start->UV, loops[l])) / 3.14159265358979323846);
+      radius = std::sqrt(std::abs(LoopSignedArea2D(start->UV, loops[l])) / Pi);
     }
     else
     {

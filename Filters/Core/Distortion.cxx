@@ -13,7 +13,6 @@ namespace omtparam
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 
 /// Angle at p between q - p and r - p (any dimension).
 template <class Vector>

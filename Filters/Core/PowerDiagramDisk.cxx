@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "PowerDiagramDisk.h"
+#include "TriangleMesh.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_2.h>
@@ -29,7 +30,6 @@ using RegularTriangulation = CGAL::Regular_triangulation_2<Kernel, DataStructure
 using WeightedPoint = RegularTriangulation::Weighted_point;
 using BarePoint = Kernel::Point_2;
 
-constexpr double Pi = 3.14159265358979323846;
 constexpr double TwoPi = 2.0 * Pi;
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 

@@ -38,7 +38,6 @@ double LargestCircleDeviation(const Eigen::MatrixXd& P, double* radius)
   return deviation;
 }
 
-constexpr double Pi = 3.14159265358979323846;
 using Complex = std::complex<double>;
 
 /// Angle opposite side a of a triangle with sides a, b, c (half-angle tangent

@@ -2,6 +2,7 @@
 #include "SemiDiscreteOMT.h"
 
 #include "SparseSolver.h"
+#include "TriangleMesh.h"
 
 #include <Eigen/SparseCore>
 
@@ -16,7 +17,6 @@ namespace omtparam
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 
 /// Hessian of the energy in the heights (eq. 14), lower triangle only:
 /// off-diagonal -|e_ij| / |y_i - y_j|, diagonal the sum of their magnitudes.

@@ -97,8 +97,7 @@ Eigen::VectorXd LoopTurningAngles(const Eigen::MatrixXd& UV, const std::vector<i
     const Eigen::RowVector2d in = UV.row(loop[k]) - UV.row(loop[(k + n - 1) % n]);
     const Eigen::RowVector2d out = UV.row(loop[(k + 1) % n]) - UV.row(loop[k]);
     const double cross = in(0) * out(1) - in(1) * out(0);
-    angles(static_cast<Eigen::Index>(k)) =
-      std::abs(std::atan2(cross, in.dot(out))) * 180.0 / 3.14159265358979323846;
+    angles(static_cast<Eigen::Index>(k)) = std::abs(std::atan2(cross, in.dot(out))) * 180.0 / Pi;
   }
   return angles;
 }

@@ -11,6 +11,9 @@
 namespace omtparam
 {
 
+/// pi, for every core file (angles, circle areas).
+constexpr double Pi = 3.14159265358979323846;
+
 /// A triangle mesh as libigl keeps one.
 ///   V  #V by 3 vertex positions (a flat map uses 2 columns or z = 0)
 ///   F  #F by 3 vertex indices into V, counter-clockwise seen from outside

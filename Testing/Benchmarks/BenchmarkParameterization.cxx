@@ -24,7 +24,7 @@
 //                             [--refinement-steps N (default 10; 0 = OMT placement alone)]
 //   BenchmarkParameterization --scaling MESH [--levels 0,1,2,3] [--work DIR] [--markdown FILE]
 //                             [--scheme ...] [--refinement-steps N]
-//   BenchmarkParameterization [FOLDER...] --ordering-comparison [--repeats N] [--only SUBSTRING]
+//   BenchmarkParameterization [FOLDER...] --ordering-comparison [--repeat N] [--only SUBSTRING]
 //                             (stage 2 with AMD against the default ordering, see CompareOrderings)
 #include "AreaPreservingMap.h"
 #include "BijectiveDiskMap.h"
@@ -911,7 +911,7 @@ int Usage(const char* program)
                " [--cgal-iterations N] [--refinement-steps N]\n"
                "       "
             << program
-            << " [FOLDER...] --ordering-comparison [--repeats N] [--only SUBSTRING]\n"
+            << " [FOLDER...] --ordering-comparison [--repeat N] [--only SUBSTRING]\n"
                "       "
             << program << " --scaling MESH [--levels 0,1,2,3] [--work DIR] [--markdown FILE]\n";
   return 2;
@@ -961,7 +961,7 @@ int main(int argc, char* argv[])
     {
       options.OrderingComparison = true;
     }
-    else if (arg == "--repeats" && hasValue)
+    else if (arg == "--repeat" && hasValue)
     {
       options.OrderingRepeats = std::max(1, std::atoi(argv[++i]));
     }

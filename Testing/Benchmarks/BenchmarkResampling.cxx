@@ -32,7 +32,7 @@
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+using omtparam::Pi;
 
 double Seconds(std::chrono::steady_clock::time_point since)
 {

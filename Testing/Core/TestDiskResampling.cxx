@@ -28,7 +28,7 @@ using omtparam::DiskRaster;
 using omtparam::PixelRegion;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-constexpr double Pi = 3.14159265358979323846;
+using omtparam::Pi;
 
 /// Exact orientation of (a, b, p), independent of the code under test.
 int ExactOrientation(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p)

@@ -21,7 +21,6 @@ using namespace omtparam::synthetic;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 
 // Shoelace area of a closed planar polygon: > 0 when counter-clockwise.
 double SignedPolygonArea(const Eigen::MatrixXd& V, const std::vector<int>& loop)

@@ -3,6 +3,7 @@
 // independent brute-force clipper for random diagrams, derivative identities
 // for the shared edge lengths, degenerate cases and speed.
 #include "PowerDiagramDisk.h"
+#include "TriangleMesh.h"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@ namespace
 using omtparam::ComputeDiskPowerDiagram;
 using omtparam::DiskPowerDiagram;
 
-constexpr double Pi = 3.14159265358979323846;
+using omtparam::Pi;
 
 /// Area of the cap { x in D : x_0 >= c } of the unit disk.
 double CapArea(double c)

@@ -21,8 +21,6 @@ namespace
 {
 using namespace omtparam;
 
-constexpr double Pi = 3.14159265358979323846;
-
 Eigen::MatrixXd RandomSitesInDisk(int n, unsigned seed)
 {
   std::mt19937 generator(seed);

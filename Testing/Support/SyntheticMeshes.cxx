@@ -27,8 +27,6 @@ namespace synthetic
 namespace
 {
 
-constexpr double Pi = 3.14159265358979323846;
-
 // Faces collected row by row before they are copied into an Eigen matrix.
 struct FaceList
 {

@@ -37,7 +37,7 @@
 namespace
 {
 namespace syn = omtparam::synthetic;
-constexpr double Pi = 3.14159265358979323846;
+using omtparam::Pi;
 
 /// Counts the warnings and errors a filter reports (and keeps them off the console).
 class MessageCounter : public vtkCommand
