@@ -512,8 +512,9 @@ TEST(AreaPreservingMap, FaceAreaRefinementFixesTheFaceAreas)
 {
   // The paraboloid of CurvedSurfaceMeetsTheQualityTargets, on a coarser mesh:
   // the face-area refinement must bring every face to its 3-D area share
-  // without inverting any (measured: std 0.010 -> 0.0010, max 1.014, from
-  // the plain centroids as in the filter).
+  // without inverting any (measured: std 0.010 -> 0.0021, max 1.021, from
+  // the plain centroids as in the filter; 0.0010 and 1.014 while the sliding
+  // pass still moved the whole mesh below 50,000 faces, AreaPreservingMap.cxx).
   const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain({}, 0.04), {});
   TriangleMesh lifted = p.Mesh;
   lifted.V.conservativeResize(Eigen::NoChange, 3);
@@ -531,9 +532,9 @@ TEST(AreaPreservingMap, FaceAreaRefinementFixesTheFaceAreas)
   EXPECT_EQ(omtOnly.RefinementSteps, 0);
   EXPECT_GT(refined.RefinementSteps, 0);
   EXPECT_EQ(refined.InvertedFaces, 0);
-  EXPECT_LE(refined.AreaRatioStd, 0.002);
-  EXPECT_LE(refined.AreaRatioMax, 1.02);
-  EXPECT_LT(refined.AreaRatioStd, 0.2 * omtOnly.AreaRatioStd);
+  EXPECT_LE(refined.AreaRatioStd, 0.0025);
+  EXPECT_LE(refined.AreaRatioMax, 1.025);
+  EXPECT_LT(refined.AreaRatioStd, 0.25 * omtOnly.AreaRatioStd);
   for (int k : p.Loops[p.Exterior])
   {
     EXPECT_NEAR(refined.UV.row(k).norm(), 1.0, 1e-14);
