@@ -600,9 +600,18 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
               trial(k, 1) += factor * dx(column[k] + 1);
             }
           }
+          // Folds are held back only on an embedding: with inverted faces
+          // the held steps untangle less (amoeba_annulus ended with 2
+          // inverted faces instead of 0). Vertices leaving the disk are held
+          // back always: unheld, one such vertex refused every fraction of a
+          // step that lowered sum r^2 by half (colon_descending, whose
+          // placement inverts 350 faces: 21 factorizations for 10 steps),
+          // and holding them took colon_rectosigmoid from 1,359 inverted
+          // faces to 104 (AlgorithmNotes-OMT.md).
+          const bool holdFolds = nonPositive == 0;
           const Eigen::VectorXd trialAreas = SignedFaceAreas2D(trial, F);
           bool held = false;
-          for (Eigen::Index f = 0; f < m; ++f)
+          for (Eigen::Index f = 0; holdFolds && f < m; ++f)
           {
             if (trialAreas(f) <= 0.0 && areas(f) > 0.0)
             {
@@ -621,9 +630,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
               held = true;
             }
           }
-          // Only on an embedding: with inverted faces the held steps untangle
-          // less (amoeba_annulus ended with 2 inverted faces instead of 0).
-          if (!held || nonPositive > 0)
+          if (!held)
           {
             break;
           }
