@@ -1196,19 +1196,22 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
       });
     steps += RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets, innerLoops,
       faceAreaRefinementSteps, options.RefinementOrdering, uv, slidingFrozen);
-    // More passes while some face is still over 1.8 times its target, none
+    // More passes while some face is still over 1.7 times its target, none
     // is inverted (then more passes do not help: colon_rectosigmoid) and the
     // passes still move: measured (10 steps per pass) max area ratio
-    // colon_descending 2.32 -> 1.39, amoeba_annulus 2.38 -> 1.45; on the
-    // other real meshes the largest ratio is below 1.8 by then, so they pay
-    // nothing (at 1.5 hand_disk took one more pass: 121 -> 241 s). Only the
+    // colon_descending 2.32 -> 1.39, amoeba_annulus 2.38 -> 1.45. The
+    // trigger was 1.8 until the sliding pass became local on every mesh;
+    // colon_caecum then ended at 1.79, and 1.7 takes it to 1.27 (std 0.0184
+    // -> 0.0153) in the same time. The other real meshes are below 1.6 by
+    // then (hand_disk 1.59), so they pay nothing (at 1.5, with whole-mesh
+    // extra passes, hand_disk took one more pass: 121 -> 241 s). Only the
     // vertices within ExtraPassRings rings of a face over 1.5 times its
     // target move, the rest is frozen: a pass over the whole mesh cost 150 s
     // at 298k faces for a few faces over 1.8.
     for (int extra = 0; extra < 4 && faceAreaRefinementSteps > 0; ++extra)
     {
       const Eigen::ArrayXd ratio = SignedFaceAreas2D(uv, mesh3d.F).array() / faceTargets.array();
-      if (!(ratio.minCoeff() > 0.0 && ratio.maxCoeff() > 1.8))
+      if (!(ratio.minCoeff() > 0.0 && ratio.maxCoeff() > 1.7))
       {
         break;
       }
