@@ -74,7 +74,6 @@ namespace omtparam
 
 namespace
 {
-
 std::string Format(double value)
 {
   std::ostringstream stream;
@@ -530,6 +529,15 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     }
     const std::size_t offDiagonal = triplets.size();
     std::vector<double> hold(static_cast<std::size_t>(nv), 1.0);
+    // Folds are held back only on an embedding: with inverted faces the held
+    // steps untangle less (amoeba_annulus ended with 2 inverted faces instead
+    // of 0). Vertices leaving the disk are held back always: unheld, one such
+    // vertex refused every fraction of a step that lowered sum r^2 by half
+    // (colon_descending, whose placement inverts 350 faces: 21
+    // factorizations for 10 steps), and holding them took
+    // colon_rectosigmoid from 1,359 inverted faces to 104
+    // (AlgorithmNotes-OMT.md).
+    const bool holdFolds = nonPositive == 0;
     bool improved = false;
     for (int attempt = 0; attempt < 12 && !improved; ++attempt)
     {
@@ -600,15 +608,6 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
               trial(k, 1) += factor * dx(column[k] + 1);
             }
           }
-          // Folds are held back only on an embedding: with inverted faces
-          // the held steps untangle less (amoeba_annulus ended with 2
-          // inverted faces instead of 0). Vertices leaving the disk are held
-          // back always: unheld, one such vertex refused every fraction of a
-          // step that lowered sum r^2 by half (colon_descending, whose
-          // placement inverts 350 faces: 21 factorizations for 10 steps),
-          // and holding them took colon_rectosigmoid from 1,359 inverted
-          // faces to 104 (AlgorithmNotes-OMT.md).
-          const bool holdFolds = nonPositive == 0;
           const Eigen::VectorXd trialAreas = SignedFaceAreas2D(trial, F);
           bool held = false;
           for (Eigen::Index f = 0; holdFolds && f < m; ++f)

@@ -21,7 +21,6 @@ namespace omtparam
 
 namespace
 {
-
 /// tan(theta / 2) of the corner at p between q and r (sin / (1 + cos), exact
 /// for needles; infinite for a flat corner).
 double HalfAngleTangent(

@@ -13,7 +13,6 @@ namespace omtparam
 
 namespace
 {
-
 /// Angle at p between q - p and r - p (any dimension).
 template <class Vector>
 double CornerAngle(const Vector& p, const Vector& q, const Vector& r)

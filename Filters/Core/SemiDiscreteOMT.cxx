@@ -17,7 +17,6 @@ namespace omtparam
 
 namespace
 {
-
 /// Hessian of the energy in the heights (eq. 14), lower triangle only:
 /// off-diagonal -|e_ij| / |y_i - y_j|, diagonal the sum of their magnitudes.
 Eigen::SparseMatrix<double> AssembleHessian(

@@ -224,7 +224,7 @@ TEST(BijectiveDiskMap, DiskWithHolesAndGivenExterior)
   for (size_t t = 0; t < m; ++t)
   {
     const double s = static_cast<double>(t) / static_cast<double>(m);
-    const double angle = 2.0 * 3.14159265358979 * (s + 0.05 * std::sin(2.0 * 3.14159265358979 * s));
+    const double angle = 2.0 * Pi * (s + 0.05 * std::sin(2.0 * Pi * s));
     exterior.row(static_cast<Eigen::Index>(t)) << 2.0 * std::cos(angle), 2.0 * std::sin(angle);
   }
   Eigen::MatrixXd UV;

@@ -21,7 +21,6 @@ using namespace omtparam::synthetic;
 
 namespace
 {
-
 // Shoelace area of a closed planar polygon: > 0 when counter-clockwise.
 double SignedPolygonArea(const Eigen::MatrixXd& V, const std::vector<int>& loop)
 {

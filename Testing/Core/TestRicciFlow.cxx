@@ -120,7 +120,7 @@ TriangleMesh PlanarDelaunay(const TriangleMesh& mesh)
       const int i = T.TailVertex(h), j = T.TipVertex(h);
       const int k = T.TailVertex(IntrinsicTriangulation::Prev(h));
       const int l = T.TailVertex(IntrinsicTriangulation::Prev(t));
-      if (std::fabs(angle(k, i, j)) + std::fabs(angle(l, j, i)) > 3.14159265358979 + 1e-12)
+      if (std::fabs(angle(k, i, j)) + std::fabs(angle(l, j, i)) > Pi + 1e-12)
       {
         flipped = T.Flip(e) || flipped;
       }
@@ -145,7 +145,7 @@ TEST(RicciFlow, CylinderMapsToAnnulusOfKnownModulus)
     // About 4.8k faces, then about 19k faces (roughly equilateral triangles).
     for (int around : { 100, 200 })
     {
-      const int along = static_cast<int>(std::lround(around * H / (2.0 * 3.14159265358979 * R)));
+      const int along = static_cast<int>(std::lround(around * H / (2.0 * Pi * R)));
       const TriangleMesh mesh = MakeCylinder(R, H, around, along);
       const RicciFlowResult result = MapAndCheck(mesh, scheme);
       ASSERT_EQ(result.HoleRadii.size(), 1u);
@@ -176,7 +176,7 @@ TEST(RicciFlow, LongClosedTubeIsCentredOnItsTip)
   const TriangleMesh straight = MakeClosedTube(height, around);
   const int apex = straight.NumberOfVertices() - 1;
   const int rings = (straight.NumberOfVertices() - 1) / around;
-  const double perimeter = around * 2.0 * std::sin(3.14159265358979 / around);
+  const double perimeter = around * 2.0 * std::sin(Pi / around);
   TriangleMesh bent = straight;
   for (Eigen::Index i = 0; i < bent.V.rows(); ++i)
   {
@@ -193,7 +193,7 @@ TEST(RicciFlow, LongClosedTubeIsCentredOnItsTip)
     for (int k = 0; k < rings; ++k)
     {
       const double z = straight.V(k * around, 2);
-      const double expected = std::exp(-2.0 * 3.14159265358979 * z / perimeter);
+      const double expected = std::exp(-2.0 * Pi * z / perimeter);
       for (int j = 0; j < around; ++j)
       {
         const double r = result.UV.row(k * around + j).norm();

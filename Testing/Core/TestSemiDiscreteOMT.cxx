@@ -398,9 +398,8 @@ TEST(AreaPreservingMap, TinyHoleIsRaisedToTheFloor)
       loopSizes.push_back(p.Loops[l].size());
     }
   }
-  const double pi = 3.14159265358979323846;
   const double floor =
-    HoleAreaFloor * static_cast<double>(loopSizes[1]) * pi / p.Mesh.NumberOfVertices();
+    HoleAreaFloor * static_cast<double>(loopSizes[1]) * Pi / p.Mesh.NumberOfVertices();
   for (double scale : { 1.0, 2.0 })
   {
     AreaPreservingResult result;

@@ -360,7 +360,7 @@ TriangleMesh MakeCylinder(double radius, double height, int around, int along)
 
 TriangleMesh MakeClosedTube(double height, int around)
 {
-  const int along = static_cast<int>(std::lround(height * around / (2.0 * 3.14159265358979)));
+  const int along = static_cast<int>(std::lround(height * around / (2.0 * Pi)));
   TriangleMesh mesh = MakeCylinder(1.0, height, around, along);
   MeshTopology topology(mesh.NumberOfVertices(), mesh.F);
   // The loop of the top ring (z = height).
