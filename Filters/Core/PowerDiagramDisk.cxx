@@ -211,7 +211,8 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
 }
 
 Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
-  const Eigen::VectorXd& weightCorrections, DiskPowerDiagram* diagram, int numberOfThreads)
+  const Eigen::VectorXd& weightCorrections, DiskPowerDiagram* diagram, int numberOfThreads,
+  bool stopAtEmptyCell)
 {
   if (diagram == nullptr)
   {
@@ -237,6 +238,7 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
   diagram->EdgeLengths.resize(0);
   diagram->EdgeEndpoints.resize(0, 4);
   diagram->NumberOfHiddenSites = static_cast<int>(n);
+  diagram->Complete = true;
   if (n == 0)
   {
     return Status::Success();
@@ -271,6 +273,11 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
   }
   diagram->NumberOfHiddenSites =
     static_cast<int>(n - static_cast<Eigen::Index>(visibleSites.size()));
+  if (stopAtEmptyCell && diagram->NumberOfHiddenSites > 0)
+  {
+    diagram->Complete = false;
+    return Status::Success();
+  }
 
   // 2. Faces and their power centres; power edges between visible sites.
   std::vector<std::array<int, 3>> faces;
@@ -446,6 +453,30 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
         e.T1 = std::min(s, tHigh);
       }
     });
+
+  // A cell none of whose edges crosses the open disk is empty there, unless
+  // it holds the whole disk, which an edge that does cross it rules out.
+  if (stopAtEmptyCell && n > 1)
+  {
+    std::vector<char> crossed(static_cast<std::size_t>(n), 0);
+    bool anyCrossing = false;
+    for (const PowerEdge& e : edges)
+    {
+      if (e.T1 > e.T0)
+      {
+        crossed[static_cast<std::size_t>(e.A)] = crossed[static_cast<std::size_t>(e.B)] = 1;
+        anyCrossing = true;
+      }
+    }
+    const bool emptyCell = anyCrossing &&
+      std::any_of(visibleSites.begin(), visibleSites.end(),
+        [&crossed](int i) { return crossed[static_cast<std::size_t>(i)] == 0; });
+    if (emptyCell)
+    {
+      diagram->Complete = false;
+      return Status::Success();
+    }
+  }
 
   // 3. Cells: CSR incidence of edges, then the clipped boundary of each cell.
   std::vector<int> offsets(static_cast<std::size_t>(n) + 1, 0);

@@ -51,6 +51,9 @@ struct DiskPowerDiagram
   Eigen::MatrixXd EdgeEndpoints;
   /// Number of sites hidden in the regular triangulation (empty power cells in the whole plane).
   int NumberOfHiddenSites = 0;
+  /// False when the computation stopped at an empty cell (stopAtEmptyCell):
+  /// then only NumberOfHiddenSites holds, and every area is 0.
+  bool Complete = true;
 };
 
 /// Computes the power diagram of weighted sites, clipped by the unit disk.
@@ -68,8 +71,14 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
 /// rounded weights, the geometry the differences w_i - w_j to about 32 digits.
 /// Needed when sites are so close (|y_i - y_j| ~ 1e-11) that the edge offsets
 /// (w_i - w_j) / |y_i - y_j| lose all their digits in plain double weights.
+///   stopAtEmptyCell  true: return as soon as a cell is known to be empty (a
+///         hidden site, or a cell whose edges all miss the open disk), with
+///         Complete false, NumberOfHiddenSites set and every cell area 0: a
+///         line search that rejects any empty cell needs no more, and the cell
+///         integrals are about half the cost of a diagram
 Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
-  const Eigen::VectorXd& weightCorrections, DiskPowerDiagram* diagram, int numberOfThreads = 0);
+  const Eigen::VectorXd& weightCorrections, DiskPowerDiagram* diagram, int numberOfThreads = 0,
+  bool stopAtEmptyCell = false);
 
 } // namespace omtparam
 

@@ -218,10 +218,18 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
     {
       const double step = std::ldexp(first, -exponent);
       AddDoubleDouble(weights, weightsLow, 2.0 * step * direction, &trialWeights, &trialWeightsLow);
+      // Any empty cell rejects the step, so the diagram may stop as soon as
+      // it finds one (most rejected trials: exterior-loop cells pushed out
+      // of the disk).
       status = ComputeDiskPowerDiagram(
-        sites, trialWeights, trialWeightsLow, &trial, options.NumberOfThreads);
+        sites, trialWeights, trialWeightsLow, &trial, options.NumberOfThreads, true);
       if (!status.Ok())
       {
+        return false;
+      }
+      if (!trial.Complete)
+      {
+        ++result->StepHalvings;
         return false;
       }
       const double trialResidual = (trial.CellAreas - targetAreas).norm();

@@ -264,6 +264,48 @@ TEST(PowerDiagramDisk, DuplicateSitesAndCellsOutsideTheDisk)
   }
 }
 
+TEST(PowerDiagramDisk, StopsAtTheFirstEmptyCellOnlyWhenOneIsEmpty)
+{
+  // Five sites, no duplicate: with zero weights every cell is non-empty and
+  // the stopping diagram equals the full one bit for bit.
+  Eigen::MatrixXd sites(5, 2);
+  sites << 0.0, 0.0, 0.9, 0.0, -0.3, 0.5, -0.3, -0.5, 0.2, 0.6;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(5);
+  DiskPowerDiagram full, stopping;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, zero, zero, &full, 0, false).Ok());
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, zero, zero, &stopping, 0, true).Ok());
+  EXPECT_TRUE(full.Complete);
+  EXPECT_TRUE(stopping.Complete);
+  EXPECT_EQ(full.CellAreas.minCoeff() > 0.0, true);
+  EXPECT_EQ((stopping.CellAreas - full.CellAreas).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((stopping.CellCentroids - full.CellCentroids).cwiseAbs().maxCoeff(), 0.0);
+
+  // Site 1's visible cell beyond the bisector x = 1.05 misses the disk.
+  Eigen::VectorXd outside = zero;
+  outside(1) = 0.81 - 2.0 * 1.05 * 0.9;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, outside, zero, &full, 0, false).Ok());
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, outside, zero, &stopping, 0, true).Ok());
+  EXPECT_TRUE(full.Complete);
+  EXPECT_EQ(full.NumberOfHiddenSites, 0);
+  EXPECT_EQ(full.CellAreas(1), 0.0);
+  EXPECT_FALSE(stopping.Complete);
+  EXPECT_EQ(stopping.NumberOfHiddenSites, 0);
+  EXPECT_EQ(stopping.CellAreas.maxCoeff(), 0.0);
+
+  // Site 0 hidden by its neighbours' weights.
+  Eigen::VectorXd hidden = zero;
+  hidden(0) = -2.0;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, hidden, zero, &stopping, 0, true).Ok());
+  EXPECT_FALSE(stopping.Complete);
+  EXPECT_EQ(stopping.NumberOfHiddenSites, 1);
+
+  // One site: its cell holds the whole disk, which is no empty cell.
+  ASSERT_TRUE(
+    ComputeDiskPowerDiagram(sites.topRows(1), zero.head(1), zero.head(1), &stopping, 0, true).Ok());
+  EXPECT_TRUE(stopping.Complete);
+  EXPECT_NEAR(stopping.CellAreas(0), Pi, 1e-14);
+}
+
 TEST(PowerDiagramDisk, TinyCellsKeepTheirRelativeAccuracy)
 {
   // A fine uniform grid: each cell's area must match its neighbours' to ~1e-12
