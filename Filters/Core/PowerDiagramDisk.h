@@ -74,8 +74,8 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
 ///   stopAtEmptyCell  true: return as soon as a cell is known to be empty (a
 ///         hidden site, or a cell whose edges all miss the open disk), with
 ///         Complete false, NumberOfHiddenSites set and every cell area 0: a
-///         line search that rejects any empty cell needs no more, and the cell
-///         integrals are about half the cost of a diagram
+///         line search that rejects any empty cell needs no more (the cell
+///         integrals skipped were ~15 % of a diagram on aphrodite_disk)
 Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
   const Eigen::VectorXd& weightCorrections, DiskPowerDiagram* diagram, int numberOfThreads = 0,
   bool stopAtEmptyCell = false);

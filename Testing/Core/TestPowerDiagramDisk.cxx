@@ -276,7 +276,7 @@ TEST(PowerDiagramDisk, StopsAtTheFirstEmptyCellOnlyWhenOneIsEmpty)
   ASSERT_TRUE(ComputeDiskPowerDiagram(sites, zero, zero, &stopping, 0, true).Ok());
   EXPECT_TRUE(full.Complete);
   EXPECT_TRUE(stopping.Complete);
-  EXPECT_EQ(full.CellAreas.minCoeff() > 0.0, true);
+  EXPECT_GT(full.CellAreas.minCoeff(), 0.0);
   EXPECT_EQ((stopping.CellAreas - full.CellAreas).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ((stopping.CellCentroids - full.CellCentroids).cwiseAbs().maxCoeff(), 0.0);
 
