@@ -271,6 +271,18 @@ constexpr int LocalPassRings = 3;
 /// component alone left the vertices that double back along the outline.
 constexpr double LoopSmoothnessWeight = 0.1;
 
+/// A refinement pass stops after StalledSteps accepted steps in a row that
+/// each lowered sum r^2 by less than the fraction StalledStepDecrease and
+/// removed no non-positive face: such a pass no longer moves, and its
+/// remaining steps are factorizations for nothing. Measured 2026-12-21
+/// (factorizations of the refinement, before -> after): colon_caecum's
+/// fixed pass lowered sum r^2 by 0.2 % and less per step (30 -> 13, std
+/// 0.0153 -> 0.0083, since the sliding pass then starts earlier),
+/// colon_rectosigmoid's second pass by 0.0 % (58 -> 30, with the dropped
+/// second fixed pass); the other real meshes never stall and keep their maps.
+constexpr int StalledSteps = 2;
+constexpr double StalledStepDecrease = 5e-3;
+
 /// Flags of the vertices a local refinement pass holds: all but those within
 /// `rings` rings of the faces f with moves(f).
 ///   F  #F by 3, vertexRings  VertexRings(#V, F)
@@ -395,7 +407,9 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   double lambda = 1e-3;
   int accepted = 0;
   std::vector<Eigen::Triplet<double>> triplets;
-  for (int step = 0; step < maximumSteps && current > 0.0; ++step)
+  // Accepted steps in a row that lowered sum r^2 by less than StalledStepDecrease.
+  int stalledSteps = 0;
+  for (int step = 0; step < maximumSteps && current > 0.0 && stalledSteps < StalledSteps; ++step)
   {
     // Gauss-Newton system J^T J dx = -J^T r, lower triangle.
     const Eigen::VectorXd areas = SignedFaceAreas2D(UV, F);
@@ -641,6 +655,10 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
         {
           improved = true;
           UV.swap(trial);
+          stalledSteps = trialEnergy > (1.0 - StalledStepDecrease) * current &&
+              trialNonPositive == nonPositive && trialOutside == outside
+            ? stalledSteps + 1
+            : 0;
           current = trialEnergy;
           nonPositive = trialNonPositive;
           outside = trialOutside;
@@ -1169,11 +1187,14 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
       innerLoops, faceAreaRefinementSteps, options.RefinementOrdering, uv);
     if ((SignedFaceAreas2D(uv, mesh3d.F).array() <= 0.0).any())
     {
-      // Faces the refinement could not turn: untangle them, then let the
-      // refinement restore the areas around them (it cannot invert a face).
+      // Faces the refinement could not turn: untangle them; the sliding pass
+      // below then restores the areas around them (it cannot invert a face,
+      // and the untangled faces are far off their targets, so they move in
+      // it). A second fixed pass here first did that, but it lowered sum r^2
+      // by only 8 % (colon_descending) before the sliding pass took it 4x
+      // lower: dropped, measured 2026-12-21 (AlgorithmNotes-OMT.md,
+      // "Fewer refinement factorizations").
       UntangleInvertedFaces(mesh3d.F, onBoundary, 100, uv);
-      steps += RefineFaceAreas(mesh3d.F, faceTargets, circle, false, holes, holeTargets, innerLoops,
-        faceAreaRefinementSteps, options.RefinementOrdering, uv);
     }
     // Then the same with the exterior loop sliding along the circle: the
     // OMT sizes a circle vertex's arc by its cell, not by its faces, and an
