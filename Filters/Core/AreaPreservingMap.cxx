@@ -279,7 +279,8 @@ constexpr double LoopSmoothnessWeight = 0.1;
 /// fixed pass lowered sum r^2 by 0.2 % and less per step (30 -> 13, std
 /// 0.0153 -> 0.0083, since the sliding pass then starts earlier),
 /// colon_rectosigmoid's second pass by 0.0 % (58 -> 30, with the dropped
-/// second fixed pass); the other real meshes never stall and keep their maps.
+/// second fixed pass); no pass of the other real meshes stalls (of those,
+/// amoeba_annulus and colon_descending changed by the dropped pass alone).
 constexpr int StalledSteps = 2;
 constexpr double StalledStepDecrease = 5e-3;
 

@@ -540,6 +540,37 @@ TEST(AreaPreservingMap, FaceAreaRefinementFixesTheFaceAreas)
   }
 }
 
+TEST(AreaPreservingMap, RefinementPassesStopWhenTheyNoLongerMove)
+{
+  // With a step budget far beyond what the passes need, each pass must stop
+  // once two steps in a row lower sum r^2 by less than 0.5 % (StalledSteps in
+  // AreaPreservingMap.cxx), not spend the budget, and still meet the bounds
+  // of FaceAreaRefinementFixesTheFaceAreas (measured: 39 steps in all, std
+  // 0.0022; 20 steps and 0.0021 with 10 per pass: the longer fixed pass
+  // leaves fewer faces for the local sliding pass to move).
+  const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain({}, 0.04), {});
+  TriangleMesh lifted = p.Mesh;
+  lifted.V.conservativeResize(Eigen::NoChange, 3);
+  lifted.V.col(2) = p.UV.rowwise().squaredNorm();
+  AreaPreservingResult standard, generous;
+  Status status = ComputeAreaPreservingMap(lifted, p.UV, p.Loops, p.Exterior, {}, {},
+    Eigen::VectorXd(), {}, OMTOptions(), &standard, false, 10);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  constexpr int budget = 1000;
+  status = ComputeAreaPreservingMap(lifted, p.UV, p.Loops, p.Exterior, {}, {}, Eigen::VectorXd(),
+    {}, OMTOptions(), &generous, false, budget);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  std::cout << "[ figures  ] paraboloid, " << lifted.NumberOfFaces()
+            << " faces: " << standard.RefinementSteps << " steps, std " << standard.AreaRatioStd
+            << "; budget " << budget << " per pass: " << generous.RefinementSteps << " steps, std "
+            << generous.AreaRatioStd << "\n";
+  EXPECT_GT(generous.RefinementSteps, standard.RefinementSteps);
+  EXPECT_LT(generous.RefinementSteps, budget / 5);
+  EXPECT_LE(generous.AreaRatioStd, 0.0025);
+  EXPECT_LE(generous.AreaRatioMax, 1.025);
+  EXPECT_EQ(generous.InvertedFaces, 0);
+}
+
 TEST(AreaPreservingMap, UntanglingTurnsInvertedFacesAndKeepsTheBoundary)
 {
   // A planar disk whose interior vertices are scrambled: one vertex pushed
