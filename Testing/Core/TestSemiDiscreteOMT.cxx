@@ -94,6 +94,25 @@ PlanarProblem MakePlanarProblem(
   return p;
 }
 
+/// The planar mesh of p lifted onto the paraboloid z = x^2 + y^2 (its
+/// "conformal" map p.UV stays the planar one, far from area-preserving).
+TriangleMesh LiftOntoParaboloid(const PlanarProblem& p)
+{
+  TriangleMesh lifted = p.Mesh;
+  lifted.V.conservativeResize(Eigen::NoChange, 3);
+  lifted.V.col(2) = p.UV.rowwise().squaredNorm();
+  return lifted;
+}
+
+/// ComputeAreaPreservingMap of p's map on mesh, no importance, no hole scales,
+/// default options.
+Status MapPlanarProblem(const PlanarProblem& p, const TriangleMesh& mesh, bool correctCentroidBias,
+  int faceAreaRefinementSteps, AreaPreservingResult* result)
+{
+  return ComputeAreaPreservingMap(mesh, p.UV, p.Loops, p.Exterior, {}, {}, Eigen::VectorXd(), {},
+    OMTOptions(), result, correctCentroidBias, faceAreaRefinementSteps);
+}
+
 double MaxDisplacement(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b)
 {
   return (a - b).rowwise().norm().maxCoeff();
@@ -487,9 +506,7 @@ TEST(AreaPreservingMap, CurvedSurfaceMeetsTheQualityTargets)
   // projection as the "conformal" map: its area distortion runs from 1 to
   // sqrt(5) = 2.24, which OMT must remove.
   const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain({}, 0.02), {});
-  TriangleMesh lifted = p.Mesh;
-  lifted.V.conservativeResize(Eigen::NoChange, 3);
-  lifted.V.col(2) = p.UV.rowwise().squaredNorm();
+  const TriangleMesh lifted = LiftOntoParaboloid(p);
   AreaPreservingResult result;
   const Status status = ComputeAreaPreservingMap(
     lifted, p.UV, p.Loops, p.Exterior, {}, {}, Eigen::VectorXd(), {}, OMTOptions(), &result);
@@ -515,15 +532,11 @@ TEST(AreaPreservingMap, FaceAreaRefinementFixesTheFaceAreas)
   // the plain centroids as in the filter; 0.0010 and 1.014 while the sliding
   // pass still moved the whole mesh below 50,000 faces, AreaPreservingMap.cxx).
   const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain({}, 0.04), {});
-  TriangleMesh lifted = p.Mesh;
-  lifted.V.conservativeResize(Eigen::NoChange, 3);
-  lifted.V.col(2) = p.UV.rowwise().squaredNorm();
+  const TriangleMesh lifted = LiftOntoParaboloid(p);
   AreaPreservingResult omtOnly, refined;
-  Status status = ComputeAreaPreservingMap(lifted, p.UV, p.Loops, p.Exterior, {}, {},
-    Eigen::VectorXd(), {}, OMTOptions(), &omtOnly, true, 0);
+  Status status = MapPlanarProblem(p, lifted, true, 0, &omtOnly);
   ASSERT_TRUE(status.Ok()) << status.Message;
-  status = ComputeAreaPreservingMap(lifted, p.UV, p.Loops, p.Exterior, {}, {}, Eigen::VectorXd(),
-    {}, OMTOptions(), &refined, false, 10);
+  status = MapPlanarProblem(p, lifted, false, 10, &refined);
   ASSERT_TRUE(status.Ok()) << status.Message;
   std::cout << "[ figures  ] paraboloid, " << lifted.NumberOfFaces() << " faces: std "
             << omtOnly.AreaRatioStd << " -> " << refined.AreaRatioStd << " after "
@@ -549,16 +562,12 @@ TEST(AreaPreservingMap, RefinementPassesStopWhenTheyNoLongerMove)
   // 0.0022; 20 steps and 0.0021 with 10 per pass: the longer fixed pass
   // leaves fewer faces for the local sliding pass to move).
   const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain({}, 0.04), {});
-  TriangleMesh lifted = p.Mesh;
-  lifted.V.conservativeResize(Eigen::NoChange, 3);
-  lifted.V.col(2) = p.UV.rowwise().squaredNorm();
+  const TriangleMesh lifted = LiftOntoParaboloid(p);
   AreaPreservingResult standard, generous;
-  Status status = ComputeAreaPreservingMap(lifted, p.UV, p.Loops, p.Exterior, {}, {},
-    Eigen::VectorXd(), {}, OMTOptions(), &standard, false, 10);
+  Status status = MapPlanarProblem(p, lifted, false, 10, &standard);
   ASSERT_TRUE(status.Ok()) << status.Message;
   constexpr int budget = 1000;
-  status = ComputeAreaPreservingMap(lifted, p.UV, p.Loops, p.Exterior, {}, {}, Eigen::VectorXd(),
-    {}, OMTOptions(), &generous, false, budget);
+  status = MapPlanarProblem(p, lifted, false, budget, &generous);
   ASSERT_TRUE(status.Ok()) << status.Message;
   std::cout << "[ figures  ] paraboloid, " << lifted.NumberOfFaces()
             << " faces: " << standard.RefinementSteps << " steps, std " << standard.AreaRatioStd
