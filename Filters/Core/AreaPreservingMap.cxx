@@ -277,7 +277,8 @@ constexpr double LoopSmoothnessWeight = 0.1;
 /// remaining steps are factorizations for nothing. Measured 2026-12-21
 /// (factorizations of the refinement, before -> after): colon_caecum's
 /// fixed pass lowered sum r^2 by 0.2 % and less per step (30 -> 13, std
-/// 0.0153 -> 0.0083, since the sliding pass then starts earlier),
+/// 0.0153 -> 0.0083: its sliding pass, starting 7 steps earlier, moves
+/// 9,517 unknowns instead of 3,389),
 /// colon_rectosigmoid's second pass by 0.0 % (58 -> 30, with the dropped
 /// second fixed pass); no pass of the other real meshes stalls (of those,
 /// amoeba_annulus and colon_descending changed by the dropped pass alone).
