@@ -242,11 +242,9 @@ TEST(AreaPreservingMap, UniformDiskIsCloseToIdentityAndConvergesUnderRefinement)
   {
     const PlanarProblem p = MakePlanarProblem(synthetic::MakeDisk(rings), {});
     AreaPreservingResult plain, corrected;
-    Status status = ComputeAreaPreservingMap(p.Mesh, p.UV, p.Loops, p.Exterior, {}, {},
-      Eigen::VectorXd(), {}, OMTOptions(), &plain, false, 0);
+    Status status = MapPlanarProblem(p, p.Mesh, false, 0, &plain);
     ASSERT_TRUE(status.Ok()) << status.Message;
-    status = ComputeAreaPreservingMap(
-      p.Mesh, p.UV, p.Loops, p.Exterior, {}, {}, Eigen::VectorXd(), {}, OMTOptions(), &corrected);
+    status = MapPlanarProblem(p, p.Mesh, true, 0, &corrected);
     ASSERT_TRUE(status.Ok()) << status.Message;
     const double error = MaxDisplacement(plain.UV, p.UV);
     const double h = 1.0 / rings;
@@ -508,8 +506,7 @@ TEST(AreaPreservingMap, CurvedSurfaceMeetsTheQualityTargets)
   const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain({}, 0.02), {});
   const TriangleMesh lifted = LiftOntoParaboloid(p);
   AreaPreservingResult result;
-  const Status status = ComputeAreaPreservingMap(
-    lifted, p.UV, p.Loops, p.Exterior, {}, {}, Eigen::VectorXd(), {}, OMTOptions(), &result);
+  const Status status = MapPlanarProblem(p, lifted, true, 0, &result);
   ASSERT_TRUE(status.Ok()) << status.Message;
   AreaPreservingResult before;
   ComputeAreaRatioStatistics(lifted.V, p.UV, lifted.F, &before);
