@@ -50,6 +50,11 @@
 // face moves into the kernel of its 1-ring, the region growing ring by ring
 // where that kernel is empty), and the refinement then restores the face
 // areas around them without inverting anything again.
+//
+// Two cores. The refinement's two main passes run in two halves of the disk
+// at once, each with the other half frozen, then over a seam band between
+// them (RefineFaceAreasInHalves): stage 2 1.2-1.65x faster on the real
+// meshes, the std within -0.004 to +0.003 of the whole-mesh passes.
 #include "AreaPreservingMap.h"
 
 #include "Distortion.h"
@@ -67,6 +72,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <utility>
 
 namespace omtparam
@@ -284,6 +290,22 @@ constexpr double LoopSmoothnessWeight = 0.1;
 /// amoeba_annulus and colon_descending changed by the dropped pass alone).
 constexpr int StalledSteps = 2;
 constexpr double StalledStepDecrease = 5e-3;
+
+/// Refinement passes with at least this many movable vertices run in two
+/// halves and a seam pass (RefineFaceAreasInHalves). Measured 2026-12-21
+/// against the whole-mesh passes (BenchmarkParameterization
+/// --split-comparison; AlgorithmNotes-OMT.md, "The refinement in two
+/// halves"). Below it the factorizations are cheap and the seam a larger
+/// share of the mesh.
+constexpr int SplitRefinementVertices = 4000;
+/// Nor are passes from a map with more than this fraction of its faces
+/// non-positive: the seam, frozen in both halves, then runs through tangles
+/// wider than the seam pass reaches. colon_rectosigmoid, whose placement
+/// turns 26 % of its faces over, ended with 142 inverted faces instead of 104
+/// with its first pass split (its sliding pass, from an embedding but for
+/// those faces, splits with no such loss); colon_descending's placement turns
+/// 1 % over and splits with none.
+constexpr double SplitRefinementTangledFaces = 0.05;
 
 /// Flags of the vertices a local refinement pass holds: all but those within
 /// `rings` rings of the faces f with moves(f).
@@ -682,6 +704,139 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     }
   }
   return accepted;
+}
+
+/// A refinement pass (RefineFaceAreas) in three parts: the two halves of the
+/// disk on either side of the median of coordinate `axis`, concurrently on
+/// two threads, each with the other half and the seam between them frozen,
+/// then one pass over the vertices within LocalPassRings rings of the seam.
+/// No face has movable vertices in both halves (the seam is every vertex of
+/// the lower half with a neighbour in the upper one), so the two results
+/// merge exactly: each face keeps the area its half gave it, and no step can
+/// fold a face the merge then sees. Each half factorizes about a third of the
+/// flops of the whole pass (nested dissection of a planar graph grows as
+/// n^1.5), and both run at once. Each inner loop goes wholly into the half of
+/// its centroid, since its hole-area residual couples all of its vertices.
+/// Passes with fewer than SplitRefinementVertices movable vertices are not
+/// split (see there).
+///   axis  0 or 1: the coordinate whose median divides the halves (the
+///         sliding pass splits along the other axis than the fixed one, so the
+///         first seam lies inside a half of the second)
+///   options  RefinementOrdering; SplitRefinement (false: one whole pass);
+///         NumberOfThreads (1: the halves one after the other, with the same
+///         result)
+///   vertexRings  VertexRings(#V, F)
+///   other arguments as RefineFaceAreas
+///   returns the accepted steps of the longer half plus those of the seam pass
+int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
+  const std::vector<int>& exteriorLoop, bool slideExteriorLoop,
+  const std::vector<std::vector<int>>& holes, const std::vector<double>& holeTargets,
+  const std::vector<std::vector<int>>& innerLoops, int maximumSteps, const OMTOptions& options,
+  const std::vector<std::vector<int>>& vertexRings, int axis, Eigen::MatrixXd& UV,
+  const std::vector<bool>& frozen = {})
+{
+  const SparseOrdering ordering = options.RefinementOrdering;
+  const int nv = static_cast<int>(UV.rows());
+  auto movable = [&](int v) { return frozen.empty() || !frozen[static_cast<std::size_t>(v)]; };
+  std::vector<double> coordinates;
+  for (int v = 0; v < nv; ++v)
+  {
+    if (movable(v))
+    {
+      coordinates.push_back(UV(v, axis));
+    }
+  }
+  const Eigen::Index nonPositive = (SignedFaceAreas2D(UV, F).array() <= 0.0).count();
+  if (!options.SplitRefinement || static_cast<int>(coordinates.size()) < SplitRefinementVertices ||
+    static_cast<double>(nonPositive) > SplitRefinementTangledFaces * static_cast<double>(F.rows()))
+  {
+    return RefineFaceAreas(F, targets, exteriorLoop, slideExteriorLoop, holes, holeTargets,
+      innerLoops, maximumSteps, ordering, UV, frozen);
+  }
+  const auto middle = coordinates.begin() + static_cast<std::ptrdiff_t>(coordinates.size() / 2);
+  std::nth_element(coordinates.begin(), middle, coordinates.end());
+  const double median = *middle;
+  std::vector<int> half(static_cast<std::size_t>(nv));
+  for (int v = 0; v < nv; ++v)
+  {
+    half[static_cast<std::size_t>(v)] = UV(v, axis) < median ? 0 : 1;
+  }
+  for (const std::vector<int>& loop : innerLoops)
+  {
+    double sum = 0.0;
+    for (int v : loop)
+    {
+      sum += UV(v, axis);
+    }
+    const int loopHalf = sum < median * static_cast<double>(loop.size()) ? 0 : 1;
+    for (int v : loop)
+    {
+      half[static_cast<std::size_t>(v)] = loopHalf;
+    }
+  }
+  std::vector<bool> seam(static_cast<std::size_t>(nv), false);
+  for (int v = 0; v < nv; ++v)
+  {
+    for (int u : vertexRings[static_cast<std::size_t>(v)])
+    {
+      if (half[static_cast<std::size_t>(v)] == 0 && half[static_cast<std::size_t>(u)] == 1)
+      {
+        seam[static_cast<std::size_t>(v)] = true;
+      }
+    }
+  }
+  std::vector<bool> frozenInHalf[2];
+  Eigen::MatrixXd halfUV[2] = { UV, UV };
+  for (int h = 0; h < 2; ++h)
+  {
+    frozenInHalf[h].resize(static_cast<std::size_t>(nv));
+    for (int v = 0; v < nv; ++v)
+    {
+      frozenInHalf[h][static_cast<std::size_t>(v)] =
+        !movable(v) || half[static_cast<std::size_t>(v)] != h || seam[static_cast<std::size_t>(v)];
+    }
+  }
+  int steps[2] = { 0, 0 };
+  auto refineHalf = [&](int h)
+  {
+    steps[h] = RefineFaceAreas(F, targets, exteriorLoop, slideExteriorLoop, holes, holeTargets,
+      innerLoops, maximumSteps, ordering, halfUV[h], frozenInHalf[h]);
+  };
+  if (options.NumberOfThreads != 1 && std::thread::hardware_concurrency() != 1)
+  {
+    std::thread upper(refineHalf, 1);
+    refineHalf(0);
+    upper.join();
+  }
+  else
+  {
+    refineHalf(0);
+    refineHalf(1);
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    for (int h = 0; h < 2; ++h)
+    {
+      if (!frozenInHalf[h][static_cast<std::size_t>(v)])
+      {
+        UV.row(v) = halfUV[h].row(v);
+      }
+    }
+  }
+  std::vector<bool> frozenOutsideSeam = FrozenOutsideFaces(F, vertexRings, LocalPassRings,
+    [&](Eigen::Index f)
+    {
+      return seam[static_cast<std::size_t>(F(f, 0))] || seam[static_cast<std::size_t>(F(f, 1))] ||
+        seam[static_cast<std::size_t>(F(f, 2))];
+    });
+  for (int v = 0; v < nv; ++v)
+  {
+    frozenOutsideSeam[static_cast<std::size_t>(v)] =
+      frozenOutsideSeam[static_cast<std::size_t>(v)] || !movable(v);
+  }
+  return std::max(steps[0], steps[1]) +
+    RefineFaceAreas(F, targets, exteriorLoop, slideExteriorLoop, holes, holeTargets, innerLoops,
+      maximumSteps, ordering, UV, frozenOutsideSeam);
 }
 
 /// Lowest distance of x to the lines of the edges opposite a vertex in its
@@ -1185,8 +1340,8 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
       }
     }
     faceTargets *= freeArea / faceTargets.sum();
-    int steps = RefineFaceAreas(mesh3d.F, faceTargets, circle, false, holes, holeTargets,
-      innerLoops, faceAreaRefinementSteps, options.RefinementOrdering, uv);
+    int steps = RefineFaceAreasInHalves(mesh3d.F, faceTargets, circle, false, holes, holeTargets,
+      innerLoops, faceAreaRefinementSteps, options, rings, 0, uv);
     if ((SignedFaceAreas2D(uv, mesh3d.F).array() <= 0.0).any())
     {
       // Faces the refinement could not turn: untangle them; the sliding pass
@@ -1216,8 +1371,8 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
         return std::abs(residual(f)) > SlidingPassResidual || onBoundary[mesh3d.F(f, 0)] ||
           onBoundary[mesh3d.F(f, 1)] || onBoundary[mesh3d.F(f, 2)];
       });
-    steps += RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets, innerLoops,
-      faceAreaRefinementSteps, options.RefinementOrdering, uv, slidingFrozen);
+    steps += RefineFaceAreasInHalves(mesh3d.F, faceTargets, circle, true, holes, holeTargets,
+      innerLoops, faceAreaRefinementSteps, options, rings, 1, uv, slidingFrozen);
     // More passes while some face is still over 1.7 times its target, none
     // is inverted (then more passes do not help: colon_rectosigmoid) and the
     // passes still move: measured (10 steps per pass) max area ratio

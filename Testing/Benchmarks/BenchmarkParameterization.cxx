@@ -25,7 +25,10 @@
 //   BenchmarkParameterization --scaling MESH [--levels 0,1,2,3] [--work DIR] [--markdown FILE]
 //                             [--scheme ...] [--refinement-steps N]
 //   BenchmarkParameterization [FOLDER...] --ordering-comparison [--repeat N] [--only SUBSTRING]
-//                             (stage 2 with AMD against the default ordering, see CompareOrderings)
+//                             (stage 2 with AMD against the default ordering, see CompareStageTwo)
+//   BenchmarkParameterization [FOLDER...] --split-comparison [--repeat N] [--only SUBSTRING]
+//                             (stage 2 with whole-mesh refinement passes against the default
+//                             passes in two halves, see CompareStageTwo)
 #include "AreaPreservingMap.h"
 #include "BijectiveDiskMap.h"
 #include "Distortion.h"
@@ -85,6 +88,16 @@ using CgalMesh = CGAL::Surface_mesh<CgalKernel::Point_3>;
 namespace SMP = CGAL::Surface_mesh_parameterization;
 using CircularBorder = SMP::Circular_border_arc_length_parameterizer_3<CgalMesh>;
 
+/// Two settings of stage 2 that CompareStageTwo runs against each other.
+enum class Comparison
+{
+  None,
+  /// The refinement's factorizations ordered by AMD, then by nested dissection (the default).
+  Ordering,
+  /// The refinement's passes over the whole mesh, then in two halves (the default).
+  Split
+};
+
 struct Options
 {
   std::vector<std::string> Folders;
@@ -95,9 +108,9 @@ struct Options
   bool Cgal = true;
   unsigned CgalIterations = 15;
   int RefinementSteps = 10;
-  // Ordering comparison: stage 2 alternately with each fill-reducing ordering.
-  bool OrderingComparison = false;
-  int OrderingRepeats = 2;
+  // Comparison of two stage-2 settings (CompareStageTwo), repeated A B B A.
+  Comparison Compare = Comparison::None;
+  int ComparisonRepeats = 2;
   // Scaling mode.
   std::string ScalingMesh;
   std::string ScalingRun;
@@ -843,12 +856,44 @@ int Scaling(const Options& options, const char* self)
   return 0;
 }
 
-/// --ordering-comparison: stage 1 once, then stage 2 (the filter's settings)
-/// alternately with the refinement's factorizations ordered by AMD and by
-/// nested dissection (the default; AMD too when METIS is not built in), `repeats` times each in A B
-/// B A ... order, so that both see the same machine load. One Markdown row per mesh: median seconds
-/// of each, their ratio, the area-ratio std of each and how far the two maps lie apart.
-std::string CompareOrderings(const fs::path& path, const Options& options)
+/// Stage-2 options of setting `which` (0 or 1) of a comparison; setting 1 is the default.
+OMTOptions ComparedOptions(Comparison comparison, int which)
+{
+  OMTOptions omtOptions;
+  if (comparison == Comparison::Ordering)
+  {
+    omtOptions.RefinementOrdering =
+      which == 0 ? SparseOrdering::MinimumDegree : SparseOrdering::NestedDissection;
+  }
+  else if (comparison == Comparison::Split)
+  {
+    omtOptions.SplitRefinement = which == 1;
+  }
+  return omtOptions;
+}
+
+/// Header of a comparison table (ComparedOptions' settings 0 and 1).
+std::string ComparisonHeader(Comparison comparison)
+{
+  std::string first = "whole-mesh passes", second = "two halves";
+  if (comparison == Comparison::Ordering)
+  {
+    first = "AMD";
+    second = SparseCholeskySolver::HasNestedDissection() ? "nested dissection"
+                                                         : "nested dissection (AMD: no METIS)";
+  }
+  return "| mesh | faces | " + first + " s | " + second + " s | ratio | std, " + first +
+    " | std, " + second + " | max, " + first + " | max, " + second +
+    " | inverted | max distance of the maps |\n"
+    "|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
+}
+
+/// --ordering-comparison, --split-comparison: stage 1 once, then stage 2 (the
+/// filter's settings) alternately with settings 0 and 1 of ComparedOptions,
+/// `repeats` times each in A B B A ... order, so that both see the same
+/// machine load. One Markdown row per mesh: median seconds of each, their
+/// ratio, the area-ratio std and max of each and how far the two maps lie apart.
+std::string CompareStageTwo(const fs::path& path, const Options& options)
 {
   const std::string name = path.stem().string();
   vtkParameterizationInput prepared;
@@ -869,19 +914,16 @@ std::string CompareOrderings(const fs::path& path, const Options& options)
   {
     return "| " + name + " | stage 1 or the transport start failed |\n";
   }
-  const SparseOrdering orderings[2] = { SparseOrdering::MinimumDegree,
-    SparseOrdering::NestedDissection };
   std::vector<double> seconds[2];
   AreaPreservingResult maps[2];
-  for (int r = 0; r < 2 * options.OrderingRepeats; ++r)
+  for (int r = 0; r < 2 * options.ComparisonRepeats; ++r)
   {
     const int which = (r % 4 == 0 || r % 4 == 3) ? 0 : 1;
-    OMTOptions omtOptions;
-    omtOptions.RefinementOrdering = orderings[which];
     AreaPreservingResult map;
     if (!ComputeAreaPreservingMap(mesh, start.UV, prepared.Loops, flow.ExteriorLoop,
-          start.HoleCenters, start.HoleRadii, Eigen::VectorXd(), {}, omtOptions, &map,
-          options.RefinementSteps == 0, options.RefinementSteps)
+          start.HoleCenters, start.HoleRadii, Eigen::VectorXd(), {},
+          ComparedOptions(options.Compare, which), &map, options.RefinementSteps == 0,
+          options.RefinementSteps)
            .Ok())
     {
       return "| " + name + " | stage 2 failed |\n";
@@ -895,11 +937,12 @@ std::string CompareOrderings(const fs::path& path, const Options& options)
     const std::size_t n = values.size();
     return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
   };
-  const double amd = median(seconds[0]), nested = median(seconds[1]);
+  const double first = median(seconds[0]), second = median(seconds[1]);
   const double apart = (maps[0].UV - maps[1].UV).rowwise().norm().maxCoeff();
-  return "| " + name + " | " + std::to_string(mesh.F.rows()) + " | " + Fixed(amd, 2) + " | " +
-    Fixed(nested, 2) + " | " + Fixed(amd / nested, 2) + " | " + Fixed(maps[0].AreaRatioStd, 4) +
-    " | " + Fixed(maps[1].AreaRatioStd, 4) + " | " + std::to_string(maps[0].InvertedFaces) + " / " +
+  return "| " + name + " | " + std::to_string(mesh.F.rows()) + " | " + Fixed(first, 2) + " | " +
+    Fixed(second, 2) + " | " + Fixed(first / second, 2) + " | " + Fixed(maps[0].AreaRatioStd, 4) +
+    " | " + Fixed(maps[1].AreaRatioStd, 4) + " | " + Fixed(maps[0].AreaRatioMax, 2) + " | " +
+    Fixed(maps[1].AreaRatioMax, 2) + " | " + std::to_string(maps[0].InvertedFaces) + " / " +
     std::to_string(maps[1].InvertedFaces) + " | " + Scientific(apart) + " |\n";
 }
 
@@ -911,7 +954,8 @@ int Usage(const char* program)
                " [--cgal-iterations N] [--refinement-steps N]\n"
                "       "
             << program
-            << " [FOLDER...] --ordering-comparison [--repeat N] [--only SUBSTRING]\n"
+            << " [FOLDER...] --ordering-comparison|--split-comparison [--repeat N]"
+               " [--only SUBSTRING]\n"
                "       "
             << program << " --scaling MESH [--levels 0,1,2,3] [--work DIR] [--markdown FILE]\n";
   return 2;
@@ -959,11 +1003,15 @@ int main(int argc, char* argv[])
     }
     else if (arg == "--ordering-comparison")
     {
-      options.OrderingComparison = true;
+      options.Compare = Comparison::Ordering;
+    }
+    else if (arg == "--split-comparison")
+    {
+      options.Compare = Comparison::Split;
     }
     else if (arg == "--repeat" && hasValue)
     {
-      options.OrderingRepeats = std::max(1, std::atoi(argv[++i]));
+      options.ComparisonRepeats = std::max(1, std::atoi(argv[++i]));
     }
     else if (arg == "--no-cgal")
     {
@@ -1046,18 +1094,13 @@ int main(int argc, char* argv[])
   }
   std::sort(meshes.begin(), meshes.end(),
     [](const fs::path& a, const fs::path& b) { return a.filename() < b.filename(); });
-  if (options.OrderingComparison)
+  if (options.Compare != Comparison::None)
   {
-    std::string table = "| mesh | faces | AMD s | " +
-      std::string(SparseCholeskySolver::HasNestedDissection()
-          ? "nested dissection"
-          : "nested dissection (AMD: no METIS)") +
-      " s | ratio | std AMD | std ND | inverted | max distance of the maps |\n"
-      "|---|---:|---:|---:|---:|---:|---:|---|---:|\n";
+    std::string table = ComparisonHeader(options.Compare);
     std::cout << table << std::flush;
     for (const fs::path& path : meshes)
     {
-      const std::string line = CompareOrderings(path, options);
+      const std::string line = CompareStageTwo(path, options);
       std::cout << line << std::flush;
       table += line;
     }

@@ -104,13 +104,14 @@ TriangleMesh LiftOntoParaboloid(const PlanarProblem& p)
   return lifted;
 }
 
-/// ComputeAreaPreservingMap of p's map on mesh, no importance, no hole scales,
-/// default options.
+/// ComputeAreaPreservingMap of p's map on mesh (p's holes), no importance, no
+/// hole scales.
 Status MapPlanarProblem(const PlanarProblem& p, const TriangleMesh& mesh, bool correctCentroidBias,
-  int faceAreaRefinementSteps, AreaPreservingResult* result)
+  int faceAreaRefinementSteps, AreaPreservingResult* result,
+  const OMTOptions& options = OMTOptions())
 {
-  return ComputeAreaPreservingMap(mesh, p.UV, p.Loops, p.Exterior, {}, {}, Eigen::VectorXd(), {},
-    OMTOptions(), result, correctCentroidBias, faceAreaRefinementSteps);
+  return ComputeAreaPreservingMap(mesh, p.UV, p.Loops, p.Exterior, p.Centers, p.Radii,
+    Eigen::VectorXd(), {}, options, result, correctCentroidBias, faceAreaRefinementSteps);
 }
 
 double MaxDisplacement(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b)
@@ -525,9 +526,10 @@ TEST(AreaPreservingMap, FaceAreaRefinementFixesTheFaceAreas)
 {
   // The paraboloid of CurvedSurfaceMeetsTheQualityTargets, on a coarser mesh:
   // the face-area refinement must bring every face to its 3-D area share
-  // without inverting any (measured: std 0.010 -> 0.0021, max 1.021, from
-  // the plain centroids as in the filter; 0.0010 and 1.014 while the sliding
-  // pass still moved the whole mesh below 50,000 faces, AreaPreservingMap.cxx).
+  // without inverting any (measured: std 0.010 -> 0.0017, max 1.021, from
+  // the plain centroids as in the filter, its fixed pass in two halves and a
+  // seam pass; 0.0021 and 1.021 with whole-mesh passes; without the seam
+  // pass 0.0023 and 1.027, which breaks the bound on the maximum).
   const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain({}, 0.04), {});
   const TriangleMesh lifted = LiftOntoParaboloid(p);
   AreaPreservingResult omtOnly, refined;
@@ -555,9 +557,9 @@ TEST(AreaPreservingMap, RefinementPassesStopWhenTheyNoLongerMove)
   // With a step budget far beyond what the passes need, each pass must stop
   // once two steps in a row lower sum r^2 by less than 0.5 % (StalledSteps in
   // AreaPreservingMap.cxx), not spend the budget, and still meet the bounds
-  // of FaceAreaRefinementFixesTheFaceAreas (measured: 39 steps in all, std
-  // 0.0022; 20 steps and 0.0021 with 10 per pass: the longer fixed pass
-  // leaves fewer faces for the local sliding pass to move).
+  // of FaceAreaRefinementFixesTheFaceAreas (measured: 49 steps in all, std
+  // 0.0014; 20 steps and 0.0017 with 10 per pass; with whole-mesh passes 39
+  // steps and 0.0022).
   const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain({}, 0.04), {});
   const TriangleMesh lifted = LiftOntoParaboloid(p);
   AreaPreservingResult standard, generous;
@@ -575,6 +577,52 @@ TEST(AreaPreservingMap, RefinementPassesStopWhenTheyNoLongerMove)
   EXPECT_LE(generous.AreaRatioStd, 0.0025);
   EXPECT_LE(generous.AreaRatioMax, 1.025);
   EXPECT_EQ(generous.InvertedFaces, 0);
+}
+
+TEST(AreaPreservingMap, RefinementInTwoHalvesMeetsTheBoundsOfTheWholeMeshPasses)
+{
+  // The paraboloid over a disk with a hole across the middle (the median
+  // that divides the halves runs through it, so the hole must go wholly to
+  // one half): the refinement in two halves and a seam pass (the default,
+  // OMTOptions::SplitRefinement) must meet the bounds the whole-mesh passes
+  // meet and keep the hole's area (measured, 22,573 faces: std 0.0019 both
+  // ways, max 1.015 whole and 1.028 in halves). Two runs on two threads give
+  // the same bits; one thread gives the same map up to the rounding of the
+  // transport's threaded geometry.
+  const std::vector<synthetic::Circle> holes = { { 0.05, -0.1, 0.3 } };
+  const PlanarProblem p = MakePlanarProblem(synthetic::MakeCircleDomain(holes, 0.025), holes);
+  ASSERT_EQ(p.Centers.size(), 1u);
+  ASSERT_GE(p.Mesh.NumberOfVertices(), 2 * 4000) << "too small for the refinement to split";
+  const TriangleMesh lifted = LiftOntoParaboloid(p);
+  OMTOptions whole, oneThread;
+  whole.SplitRefinement = false;
+  oneThread.NumberOfThreads = 1;
+  AreaPreservingResult wholeMap, halves, again, halvesOneThread;
+  Status status = MapPlanarProblem(p, lifted, false, 10, &wholeMap, whole);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  for (AreaPreservingResult* result : { &halves, &again })
+  {
+    status = MapPlanarProblem(p, lifted, false, 10, result);
+    ASSERT_TRUE(status.Ok()) << status.Message;
+  }
+  status = MapPlanarProblem(p, lifted, false, 10, &halvesOneThread, oneThread);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  std::cout << "[ figures  ] paraboloid with a hole, " << lifted.NumberOfFaces()
+            << " faces: whole-mesh passes std " << wholeMap.AreaRatioStd << ", max "
+            << wholeMap.AreaRatioMax << "; two halves std " << halves.AreaRatioStd << ", max "
+            << halves.AreaRatioMax << ", hole area " << halves.HoleAreas[0] << " (whole "
+            << wholeMap.HoleAreas[0] << ")\n";
+  EXPECT_GT(MaxDisplacement(wholeMap.UV, halves.UV), 1e-6) << "the passes did not split";
+  EXPECT_EQ((halves.UV - again.UV).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_LE(MaxDisplacement(halves.UV, halvesOneThread.UV), 1e-12);
+  EXPECT_EQ(halves.InvertedFaces, 0);
+  EXPECT_LE(halves.AreaRatioStd, 1.25 * wholeMap.AreaRatioStd);
+  EXPECT_LE(halves.AreaRatioMax, 1.03); // 1.032 without the seam pass
+  EXPECT_NEAR(halves.HoleAreas[0] / wholeMap.HoleAreas[0], 1.0, 0.01);
+  for (int k : p.Loops[p.Exterior])
+  {
+    EXPECT_NEAR(halves.UV.row(k).norm(), 1.0, 1e-14);
+  }
 }
 
 TEST(AreaPreservingMap, UntanglingTurnsInvertedFacesAndKeepsTheBoundary)
