@@ -62,8 +62,10 @@ public:
    * rule preserves the area of every vertex's cell but cannot give each face
    * its own area; one pass with the exterior loop fixed, then one with it
    * sliding along the circle, bring the per-face area-ratio std from ~0.1-0.3
-   * to 0.002-0.026 on real meshes, never creating an inverted face; a pass
-   * ends sooner once it no longer lowers the residuals. Faces the
+   * to 0.002-0.028 on real meshes, never creating an inverted face; a pass
+   * ends sooner once it no longer lowers the residuals. On meshes of 4,000
+   * vertices or more both passes run in two halves of the disk on two
+   * threads, then over the seam between them. Faces the
    * placement inverts are untangled whatever this value (see
    * Documentation/AlgorithmNotes-OMT.md). With 0 the centroids are corrected
    * for their discretisation bias by a second, reference transport; with

@@ -52,9 +52,10 @@ struct OMTOptions
   /// Whether the face-area refinement's two main passes run in two halves of
   /// the disk at once, then a pass over the seam between them (passes of
   /// 4,000 movable vertices or more; ComputeAreaPreservingMap). A speed
-  /// choice: the maps differ a little from the whole-mesh passes (the std of
-  /// the area ratio by -0.002 to +0.003 on the real meshes); with
-  /// NumberOfThreads 1 the halves run one after the other, to the same map.
+  /// choice: stage 2 runs 1.35-1.71x faster on the real meshes that split,
+  /// and the maps differ a little from the whole-mesh passes' (the std of the
+  /// area ratio by -0.004 to +0.0034). With NumberOfThreads 1 the halves run
+  /// one after the other and give the same result.
   bool SplitRefinement = true;
   /// Called before every Newton step with the estimated fraction done in [0, 1]
   /// (log-scale progress of the error towards the tolerance); returning false
