@@ -54,8 +54,8 @@
 // Two cores. The refinement's two main passes run in two halves of the disk
 // at once, each with the other half frozen, then over a seam band between
 // them (RefineFaceAreasInHalves): stage 2 1.35-1.71x faster on the nine
-// real meshes that split, the std within -0.004 to +0.0034 of the whole-mesh
-// passes.
+// real meshes that split both passes, the std within -0.004 to +0.0034 of
+// the whole-mesh passes.
 #include "AreaPreservingMap.h"
 
 #include "Distortion.h"
