@@ -17,6 +17,8 @@ option(BUILD_TESTING "Build the tests" ON)
 option(OMTPARAM_SANITIZE
   "Build with AddressSanitizer + UndefinedBehaviorSanitizer (C++ tests and the CLI only: no Python wrapping, no plugin)"
   OFF)
+option(OMTPARAM_THREAD_SANITIZE
+  "Build with ThreadSanitizer (meant with OMTPARAM_CORE_ONLY: the threaded core and its tests)" OFF)
 
 set(OMTPARAM_SHARED_MESHES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data/meshes"
   CACHE PATH "Folder of real meshes used by the tests and benchmarks (absent: those tests say so)")
@@ -38,6 +40,16 @@ if(OMTPARAM_SANITIZE)
   add_compile_options(${omtparam_sanitize_flags})
   add_link_options(-fsanitize=address,undefined)
   message(STATUS "OMTParam: AddressSanitizer + UndefinedBehaviorSanitizer build")
+endif()
+# ThreadSanitizer cannot be combined with AddressSanitizer. Uninstrumented
+# libraries (METIS, GMP) are not checked inside, only the calls into them.
+if(OMTPARAM_THREAD_SANITIZE)
+  if(OMTPARAM_SANITIZE OR NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "OMTPARAM_THREAD_SANITIZE needs GCC or Clang and not OMTPARAM_SANITIZE")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+  message(STATUS "OMTParam: ThreadSanitizer build")
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
