@@ -429,6 +429,10 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     column[k] = unknowns;
     unknowns += fixed[k] ? 0 : (onCircle[k] ? 1 : 2);
   }
+  if (unknowns == 0)
+  {
+    return 0; // nothing may move (a half of a split pass can be all frozen)
+  }
   double lambda = 1e-3;
   int accepted = 0;
   std::vector<Eigen::Triplet<double>> triplets;
@@ -713,13 +717,15 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
 /// then one pass over the vertices within LocalPassRings rings of the seam.
 /// No face has movable vertices in both halves (the seam is every vertex of
 /// the lower half with a neighbour in the upper one), so the two results
-/// merge exactly: each face keeps the area its half gave it, and no step can
-/// fold a face the merge then sees. Each half factorizes about a third of the
-/// flops of the whole pass (nested dissection of a planar graph grows as
-/// n^1.5), and both run at once. Each inner loop goes wholly into the half of
-/// its centroid, since its hole-area residual couples all of its vertices.
-/// Passes with fewer than SplitRefinementVertices movable vertices are not
-/// split (see there).
+/// merge exactly: each face keeps the area its half gave it, and a face its
+/// half did not fold is not folded in the merged map either. Each half
+/// factorizes about a third of the flops of the whole pass (nested dissection
+/// of a planar graph grows as n^1.5), and both run at once. Each inner loop
+/// goes wholly into the half of its centroid, since its hole-area residual
+/// couples all of its vertices. Passes with fewer than
+/// SplitRefinementVertices movable vertices, or from a map with more than
+/// SplitRefinementTangledFaces of its faces non-positive, are one whole pass
+/// (see there).
 ///   axis  0 or 1: the coordinate whose median divides the halves (the
 ///         sliding pass splits along the other axis than the fixed one, so the
 ///         first seam lies inside a half of the second)
