@@ -104,9 +104,9 @@ struct NestedDissectionOrdering
     options[METIS_OPTION_SEED] = 1; // the same ordering, hence the same bits, every run
     std::vector<idx_t> order(static_cast<std::size_t>(nodes)),
       inverse(static_cast<std::size_t>(nodes));
-    // METIS seeds one random state for the whole process: two orderings at
-    // once (the refinement's halves, AreaPreservingMap.cxx) drew from it in
-    // turn and got other orderings each run (maps 1e-14 apart). One at a time.
+    // One ordering at a time: with two at once (the refinement's halves,
+    // AreaPreservingMap.cxx) two runs gave maps 1e-14 apart despite the fixed
+    // seed, so METIS's random state is evidently shared by the process.
     static std::mutex metisMutex;
     std::lock_guard<std::mutex> lock(metisMutex);
     if (METIS_NodeND(&nodes, offsets.data(), adjacency.data(), nullptr, options, order.data(),
