@@ -753,9 +753,10 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
       coordinates.push_back(UV(v, axis));
     }
   }
-  const Eigen::Index nonPositive = (SignedFaceAreas2D(UV, F).array() <= 0.0).count();
+  // The face areas are counted only for a pass that could split.
   if (!options.SplitRefinement || static_cast<int>(coordinates.size()) < SplitRefinementVertices ||
-    static_cast<double>(nonPositive) > SplitRefinementTangledFaces * static_cast<double>(F.rows()))
+    static_cast<double>((SignedFaceAreas2D(UV, F).array() <= 0.0).count()) >
+      SplitRefinementTangledFaces * static_cast<double>(F.rows()))
   {
     return RefineFaceAreas(F, targets, exteriorLoop, slideExteriorLoop, holes, holeTargets,
       innerLoops, maximumSteps, ordering, UV, frozen);
@@ -784,12 +785,14 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
   std::vector<bool> seam(static_cast<std::size_t>(nv), false);
   for (int v = 0; v < nv; ++v)
   {
+    if (half[static_cast<std::size_t>(v)] != 0)
+    {
+      continue;
+    }
     for (int u : vertexRings[static_cast<std::size_t>(v)])
     {
-      if (half[static_cast<std::size_t>(v)] == 0 && half[static_cast<std::size_t>(u)] == 1)
-      {
-        seam[static_cast<std::size_t>(v)] = true;
-      }
+      seam[static_cast<std::size_t>(v)] =
+        seam[static_cast<std::size_t>(v)] || half[static_cast<std::size_t>(u)] == 1;
     }
   }
   std::vector<bool> frozenInHalf[2];

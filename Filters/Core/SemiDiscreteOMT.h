@@ -40,7 +40,9 @@ struct OMTOptions
   double Tolerance = 1e-8;
   /// Newton steps before giving up with StatusCode::NotConverged.
   int MaximumIterations = 100;
-  /// Threads for the power-diagram geometry (0 = hardware concurrency).
+  /// Threads for the power-diagram geometry (0 = hardware concurrency); 1
+  /// also runs the face-area refinement's two halves one after the other
+  /// (SplitRefinement) instead of on two threads.
   int NumberOfThreads = 0;
   /// Fill-reducing ordering of the face-area refinement's factorizations
   /// (ComputeAreaPreservingMap): one pattern factorized 10 times or more per
