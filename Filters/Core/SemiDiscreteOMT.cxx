@@ -63,6 +63,54 @@ void AddDoubleDouble(const Eigen::VectorXd& high, const Eigen::VectorXd& low,
   }
 }
 
+/// Below this share of its target a cell counts as compressed (NewtonRightHandSide).
+constexpr double CompressedCellRatio = 0.05;
+
+/// Right-hand side of the Newton system H dh = rhs, given the cell areas and
+/// their targets (both #S); whether it is the plain residual is returned in
+/// *plain. While some cell has less than CompressedCellRatio of its target
+/// (the start from a compressed conformal map), each cell below its target
+/// aims at the geometric mean instead: rhs_i = 2 (sqrt(A_i nu_i) - A_i), the
+/// Newton step of sqrt(A_i) - sqrt(nu_i). A compressed cell grows as the
+/// square of the distance its edges move, and that distance is linear in the
+/// heights, so the plain step overshoots it by about nu_i / A_i and the
+/// damping has to shorten the whole step that much; for the square root the
+/// growth is linear. The cells above their targets keep the plain residual,
+/// scaled so that rhs sums to zero as the rows of H do (the pinned cell would
+/// take the difference otherwise). rhs_i has the sign of nu_i - A_i for every
+/// cell, so the step still lowers ||A - nu||.
+Eigen::VectorXd NewtonRightHandSide(
+  const Eigen::VectorXd& areas, const Eigen::VectorXd& targets, bool* plain)
+{
+  Eigen::VectorXd rhs = targets - areas;
+  *plain = !((areas.array() / targets.array()).minCoeff() < CompressedCellRatio);
+  if (*plain)
+  {
+    return rhs;
+  }
+  double growth = 0.0, shrinkage = 0.0;
+  for (Eigen::Index i = 0; i < rhs.size(); ++i)
+  {
+    if (rhs(i) > 0.0)
+    {
+      rhs(i) = 2.0 * (std::sqrt(areas(i) * targets(i)) - areas(i));
+      growth += rhs(i);
+    }
+    else
+    {
+      shrinkage -= rhs(i);
+    }
+  }
+  if (shrinkage > 0.0)
+  {
+    for (Eigen::Index i = 0; i < rhs.size(); ++i)
+    {
+      rhs(i) *= rhs(i) < 0.0 ? growth / shrinkage : 1.0;
+    }
+  }
+  return rhs;
+}
+
 double MaxRelativeError(const Eigen::VectorXd& areas, const Eigen::VectorXd& targets)
 {
   return ((areas - targets).array().abs() / targets.array()).maxCoeff();
@@ -187,7 +235,8 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
       }
     }
 
-    // Newton direction in the heights: H dh = nu - A.
+    // Newton direction in the heights: H dh = nu - A, or the right-hand side
+    // for compressed cells (NewtonRightHandSide).
     status = solver.Factorize(AssembleHessian(sites, diagram));
     if (!status.Ok())
     {
@@ -196,10 +245,15 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
         "OMT: the Hessian factorization failed at Newton step " + std::to_string(iteration) + " (" +
           status.Message + ")");
     }
-    const Eigen::VectorXd direction = solver.Solve(targetAreas - diagram.CellAreas).col(0);
+    bool plain = true;
+    Eigen::VectorXd rhs = NewtonRightHandSide(diagram.CellAreas, targetAreas, &plain);
+    Eigen::VectorXd direction = solver.Solve(rhs).col(0);
 
     // Damping (KMT 2019): a step t is accepted when no cell falls below
-    // epsilon and the residual decreases by the factor (1 - t/2). The first
+    // epsilon and the residual decreases by the factor (1 - t/2); for the
+    // right-hand side of compressed cells, to ||r + (t/2) rhs|| (r = A - nu),
+    // half the decrease its linear model predicts, which is KMT's test for
+    // rhs = -r. The first
     // trial is 4x the last accepted step (capped at 1): in the early phase of
     // clustered sites the accepted steps grow from ~1e-17 by about that
     // factor per Newton step (first trials of 16x and 64x cost more rejected
@@ -214,6 +268,7 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
     DiskPowerDiagram trial, best;
     Eigen::VectorXd trialWeights, trialWeightsLow, bestWeights, bestWeightsLow;
     double bestResidual = 0.0;
+    const Eigen::VectorXd areaResidual = diagram.CellAreas - targetAreas;
     auto accepts = [&](int exponent)
     {
       const double step = std::ldexp(first, -exponent);
@@ -237,7 +292,9 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
       // ones: once the big cells sit at their rounding floor (||A - nu|| ~
       // 1e-14) it rejects steps that still fix cells of 1e-10 of pi. The
       // same sufficient decrease of the largest relative error is accepted too.
-      const bool decreases = trialResidual <= (1.0 - 0.5 * step) * residual ||
+      const double allowed =
+        plain ? (1.0 - 0.5 * step) * residual : (areaResidual + 0.5 * step * rhs).norm();
+      const bool decreases = trialResidual <= allowed ||
         MaxRelativeError(trial.CellAreas, targetAreas) <= (1.0 - 0.5 * step) * error;
       if (trial.CellAreas.minCoeff() >= epsilon && decreases)
       {
@@ -252,21 +309,33 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
     };
     constexpr int LowestExponent = 60;
     int accepted = -1;
-    int rejected = -1;
-    for (int exponent = 0; exponent <= 3 && accepted < 0 && status.Ok(); ++exponent)
+    auto search = [&]()
     {
-      (accepts(exponent) ? accepted : rejected) = exponent;
-    }
-    for (int exponent = 11; accepted < 0 && exponent <= LowestExponent + 7 && status.Ok();
-         exponent += 8)
+      int rejected = -1;
+      for (int exponent = 0; exponent <= 3 && accepted < 0 && status.Ok(); ++exponent)
+      {
+        (accepts(exponent) ? accepted : rejected) = exponent;
+      }
+      for (int exponent = 11; accepted < 0 && exponent <= LowestExponent + 7 && status.Ok();
+           exponent += 8)
+      {
+        (accepts(std::min(exponent, LowestExponent)) ? accepted : rejected) =
+          std::min(exponent, LowestExponent);
+      }
+      while (accepted > rejected + 1 && status.Ok())
+      {
+        const int middle = (accepted + rejected) / 2;
+        (accepts(middle) ? accepted : rejected) = middle;
+      }
+    };
+    search();
+    if (accepted < 0 && !plain && status.Ok())
     {
-      (accepts(std::min(exponent, LowestExponent)) ? accepted : rejected) =
-        std::min(exponent, LowestExponent);
-    }
-    while (accepted > rejected + 1 && status.Ok())
-    {
-      const int middle = (accepted + rejected) / 2;
-      (accepts(middle) ? accepted : rejected) = middle;
+      // The plain direction, whose damped steps converge globally (KMT).
+      plain = true;
+      rhs = targetAreas - diagram.CellAreas;
+      direction = solver.Solve(rhs).col(0);
+      search();
     }
     if (!status.Ok())
     {

@@ -20,6 +20,11 @@
 //   cell keeps area >= eps0 and ||A(h + t d) - nu||_2 <= (1 - t/2) ||A(h) - nu||_2.
 // This keeps every cell non-empty and converges globally (linearly at first,
 // then quadratically). Stop when max_i |A_i - nu_i| / nu_i < Tolerance.
+// While some cell has less than 5 % of its target (a compressed conformal
+// map), the cells below their targets aim at sqrt(A_i nu_i) instead, with the
+// test relaxed to half the decrease that right-hand side predicts; where that
+// finds no step, the plain one above is taken (SemiDiscreteOMT.cxx,
+// NewtonRightHandSide).
 #ifndef OMTParam_Core_SemiDiscreteOMT_h
 #define OMTParam_Core_SemiDiscreteOMT_h
 

@@ -193,6 +193,36 @@ TEST(SemiDiscreteOMT, ConvergesWithSitesOneE11Apart)
   }
 }
 
+// A conformal map of a long tube squeezes the sites towards one point. Here
+// the sites are p |p|^7 for uniform random points p, with equal targets, so
+// the central cells start at 1e-12 of their targets and the damping cuts the
+// plain Newton step to what they can grow without emptying a cell. Aiming the
+// compressed cells at the geometric mean of area and target
+// (NewtonRightHandSide) converges in 18 Newton steps; the plain residual took
+// 35 (and 26 against 15 for p |p|^5).
+TEST(SemiDiscreteOMT, CompressedStartConvergesInFewSteps)
+{
+  const int n = 3000;
+  Eigen::MatrixXd sites = RandomSitesInDisk(n, 12);
+  for (int i = 0; i < n; ++i)
+  {
+    sites.row(i) *= std::pow(sites.row(i).norm(), 7);
+  }
+  const Eigen::VectorXd targets = Eigen::VectorXd::Constant(n, Pi / n);
+  OMTOptions options;
+  OMTResult result;
+  const Status status = SolveSemiDiscreteOMTOnDisk(sites, targets, options, &result);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  std::cout << "[ figures  ] compressed start: " << result.Iterations << " Newton steps, "
+            << result.StepHalvings << " halvings, error " << result.MaxRelativeAreaError << "\n";
+  EXPECT_LT(result.MaxRelativeAreaError, options.Tolerance);
+  EXPECT_LE(result.Iterations, 22);
+  for (int i = 0; i < n; ++i)
+  {
+    EXPECT_NEAR(result.CellAreas(i) / targets(i), 1.0, 1e-8) << "cell " << i;
+  }
+}
+
 TEST(SemiDiscreteOMT, ReportsNonConvergenceAbortAndBadInput)
 {
   const Eigen::MatrixXd sites = RandomSitesInDisk(500, 8);
