@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 namespace omtparam
@@ -214,6 +215,7 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
   const double initialError = std::max(error, options.Tolerance * 1.0000001);
   int iteration = 0;
   double lastStep = 1.0;
+  int trialsLastStep = 2; // trial steps of the last Newton step (2: speculate from the start)
   for (; error >= options.Tolerance; ++iteration)
   {
     if (iteration >= options.MaximumIterations)
@@ -265,67 +267,125 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
     // diagrams instead of up to 57, the first step from a compressed
     // conformal map (amoeba_annulus: 56 halvings).
     const double first = std::min(1.0, 4.0 * lastStep);
-    DiskPowerDiagram trial, best;
-    Eigen::VectorXd trialWeights, trialWeightsLow, bestWeights, bestWeightsLow;
-    double bestResidual = 0.0;
     const Eigen::VectorXd areaResidual = diagram.CellAreas - targetAreas;
-    auto accepts = [&](int exponent)
+    // One trial step: its weights, diagram and verdict. It reads only what
+    // the Newton step fixed, so two can be computed at once.
+    struct Trial
     {
-      const double step = std::ldexp(first, -exponent);
-      AddDoubleDouble(weights, weightsLow, 2.0 * step * direction, &trialWeights, &trialWeightsLow);
-      // Any empty cell rejects the step, so the diagram may stop as soon as
-      // it finds one (most rejected trials: exterior-loop cells pushed out
-      // of the disk).
-      status = ComputeDiskPowerDiagram(
-        sites, trialWeights, trialWeightsLow, &trial, options.NumberOfThreads, true);
-      if (!status.Ok())
+      DiskPowerDiagram Diagram;
+      Eigen::VectorXd Weights, WeightsLow;
+      Status Outcome = Status::Success();
+      bool Accepted = false;
+      double Residual = 0.0;
+    };
+    auto evaluate = [&](int exponent, int threads, Trial& trial)
+    {
+      trial.Accepted = false;
+      try
       {
-        return false;
+        const double step = std::ldexp(first, -exponent);
+        AddDoubleDouble(
+          weights, weightsLow, 2.0 * step * direction, &trial.Weights, &trial.WeightsLow);
+        // Any empty cell rejects the step, so the diagram may stop as soon as
+        // it finds one (most rejected trials: exterior-loop cells pushed out
+        // of the disk).
+        trial.Outcome = ComputeDiskPowerDiagram(
+          sites, trial.Weights, trial.WeightsLow, &trial.Diagram, threads, true);
+        if (!trial.Outcome.Ok() || !trial.Diagram.Complete)
+        {
+          return;
+        }
+        trial.Residual = (trial.Diagram.CellAreas - targetAreas).norm();
+        // The l2 test of KMT is blind to cells far smaller than the largest
+        // ones: once the big cells sit at their rounding floor (||A - nu|| ~
+        // 1e-14) it rejects steps that still fix cells of 1e-10 of pi. The
+        // same sufficient decrease of the largest relative error is accepted too.
+        const double allowed =
+          plain ? (1.0 - 0.5 * step) * residual : (areaResidual + 0.5 * step * rhs).norm();
+        const bool decreases = trial.Residual <= allowed ||
+          MaxRelativeError(trial.Diagram.CellAreas, targetAreas) <= (1.0 - 0.5 * step) * error;
+        trial.Accepted = trial.Diagram.CellAreas.minCoeff() >= epsilon && decreases;
       }
-      if (!trial.Complete)
+      catch (const std::exception& exception)
       {
-        ++result->StepHalvings;
-        return false;
+        trial.Outcome = Status(StatusCode::NumericalFailure,
+          std::string("OMT: the power diagram of a trial step failed (") + exception.what() + ")");
       }
-      const double trialResidual = (trial.CellAreas - targetAreas).norm();
-      // The l2 test of KMT is blind to cells far smaller than the largest
-      // ones: once the big cells sit at their rounding floor (||A - nu|| ~
-      // 1e-14) it rejects steps that still fix cells of 1e-10 of pi. The
-      // same sufficient decrease of the largest relative error is accepted too.
-      const double allowed =
-        plain ? (1.0 - 0.5 * step) * residual : (areaResidual + 0.5 * step * rhs).norm();
-      const bool decreases = trialResidual <= allowed ||
-        MaxRelativeError(trial.CellAreas, targetAreas) <= (1.0 - 0.5 * step) * error;
-      if (trial.CellAreas.minCoeff() >= epsilon && decreases)
+    };
+    Trial trials[2];
+    DiskPowerDiagram best;
+    Eigen::VectorXd bestWeights, bestWeightsLow;
+    double bestResidual = 0.0;
+    int accepted = -1;
+    int rejected = -1;
+    int trialsThisStep = 0;
+    // The exponents in order up to the first accepted one. Where the last
+    // Newton step needed more than one trial, two are computed at once, on
+    // two threads (the second is wasted when the first is accepted): the
+    // regular triangulation of each runs on one core. The outcome is that
+    // of one trial at a time.
+    const bool speculate =
+      options.NumberOfThreads != 1 && std::thread::hardware_concurrency() > 1 && trialsLastStep > 1;
+    auto tryInOrder = [&](const std::vector<int>& exponents)
+    {
+      for (std::size_t k = 0; k < exponents.size() && accepted < 0 && status.Ok();)
       {
-        std::swap(best, trial);
-        bestWeights.swap(trialWeights);
-        bestWeightsLow.swap(trialWeightsLow);
-        bestResidual = trialResidual;
-        return true;
+        const bool pair = speculate && k + 1 < exponents.size();
+        if (pair)
+        {
+          std::thread second([&]() { evaluate(exponents[k + 1], 1, trials[1]); });
+          evaluate(exponents[k], 1, trials[0]);
+          second.join();
+        }
+        else
+        {
+          evaluate(exponents[k], options.NumberOfThreads, trials[0]);
+        }
+        for (int j = 0; j < (pair ? 2 : 1) && accepted < 0 && status.Ok(); ++j, ++k)
+        {
+          Trial& trial = trials[j];
+          ++trialsThisStep;
+          if (!trial.Outcome.Ok())
+          {
+            status = trial.Outcome;
+          }
+          else if (trial.Accepted)
+          {
+            accepted = exponents[k];
+            std::swap(best, trial.Diagram);
+            bestWeights.swap(trial.Weights);
+            bestWeightsLow.swap(trial.WeightsLow);
+            bestResidual = trial.Residual;
+          }
+          else
+          {
+            rejected = exponents[k];
+            ++result->StepHalvings;
+          }
+        }
       }
-      ++result->StepHalvings;
-      return false;
     };
     constexpr int LowestExponent = 60;
-    int accepted = -1;
     auto search = [&]()
     {
-      int rejected = -1;
-      for (int exponent = 0; exponent <= 3 && accepted < 0 && status.Ok(); ++exponent)
+      rejected = -1;
+      tryInOrder({ 0, 1, 2, 3 });
+      std::vector<int> coarse;
+      for (int exponent = 11; exponent <= LowestExponent + 7; exponent += 8)
       {
-        (accepts(exponent) ? accepted : rejected) = exponent;
+        coarse.push_back(std::min(exponent, LowestExponent));
       }
-      for (int exponent = 11; accepted < 0 && exponent <= LowestExponent + 7 && status.Ok();
-           exponent += 8)
-      {
-        (accepts(std::min(exponent, LowestExponent)) ? accepted : rejected) =
-          std::min(exponent, LowestExponent);
-      }
+      tryInOrder(coarse);
       while (accepted > rejected + 1 && status.Ok())
       {
         const int middle = (accepted + rejected) / 2;
-        (accepts(middle) ? accepted : rejected) = middle;
+        const int last = accepted;
+        accepted = -1;
+        tryInOrder({ middle });
+        if (accepted < 0 && status.Ok())
+        {
+          accepted = last;
+        }
       }
     };
     search();
@@ -349,6 +409,7 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
           " (largest relative cell-area error " + Format(error) + ")");
     }
     residual = bestResidual;
+    trialsLastStep = trialsThisStep;
     lastStep = std::ldexp(first, -accepted);
     weights.swap(bestWeights);
     weightsLow.swap(bestWeightsLow);

@@ -46,8 +46,10 @@ struct OMTOptions
   /// Newton steps before giving up with StatusCode::NotConverged.
   int MaximumIterations = 100;
   /// Threads for the power-diagram geometry (0 = hardware concurrency); 1
-  /// also runs the face-area refinement's two halves one after the other
-  /// (SplitRefinement) instead of on two threads.
+  /// also runs the damped line search's trial steps one at a time instead of
+  /// two at once, and the face-area refinement's two halves one after the
+  /// other (SplitRefinement) instead of on two threads. The results are the
+  /// same bits either way.
   int NumberOfThreads = 0;
   /// Fill-reducing ordering of the face-area refinement's factorizations
   /// (ComputeAreaPreservingMap): one pattern factorized 10 times or more per

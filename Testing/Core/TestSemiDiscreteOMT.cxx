@@ -39,6 +39,18 @@ Eigen::MatrixXd RandomSitesInDisk(int n, unsigned seed)
   return sites;
 }
 
+/// Sites p |p|^exponent of n uniform random points p of the disk: squeezed
+/// towards the centre as by the conformal map of a long tube.
+Eigen::MatrixXd CompressedSites(int n, int exponent)
+{
+  Eigen::MatrixXd sites = RandomSitesInDisk(n, 12);
+  for (int i = 0; i < n; ++i)
+  {
+    sites.row(i) *= std::pow(sites.row(i).norm(), exponent);
+  }
+  return sites;
+}
+
 /// A planar mesh (z = 0) and its identity "conformal" map, with its loops.
 struct PlanarProblem
 {
@@ -203,11 +215,7 @@ TEST(SemiDiscreteOMT, ConvergesWithSitesOneE11Apart)
 TEST(SemiDiscreteOMT, CompressedStartConvergesInFewSteps)
 {
   const int n = 3000;
-  Eigen::MatrixXd sites = RandomSitesInDisk(n, 12);
-  for (int i = 0; i < n; ++i)
-  {
-    sites.row(i) *= std::pow(sites.row(i).norm(), 7);
-  }
+  const Eigen::MatrixXd sites = CompressedSites(n, 7);
   const Eigen::VectorXd targets = Eigen::VectorXd::Constant(n, Pi / n);
   OMTOptions options;
   OMTResult result;
@@ -221,6 +229,29 @@ TEST(SemiDiscreteOMT, CompressedStartConvergesInFewSteps)
   {
     EXPECT_NEAR(result.CellAreas(i) / targets(i), 1.0, 1e-8) << "cell " << i;
   }
+}
+
+// Two trial steps of the damped line search run at once on two threads where
+// the last Newton step needed more than one; the outcome must be that of one
+// trial at a time (NumberOfThreads 1): the same bits, steps and rejections.
+TEST(SemiDiscreteOMT, TrialStepsOnTwoThreadsGiveTheSameBitsAsOne)
+{
+  const int n = 3000;
+  const Eigen::MatrixXd sites = CompressedSites(n, 5);
+  const Eigen::VectorXd targets = Eigen::VectorXd::Constant(n, Pi / n);
+  OMTOptions two, one;
+  two.NumberOfThreads = 2;
+  one.NumberOfThreads = 1;
+  OMTResult onTwo, onOne;
+  ASSERT_TRUE(SolveSemiDiscreteOMTOnDisk(sites, targets, two, &onTwo).Ok());
+  ASSERT_TRUE(SolveSemiDiscreteOMTOnDisk(sites, targets, one, &onOne).Ok());
+  std::cout << "[ figures  ] p |p|^5: " << onTwo.Iterations << " Newton steps, "
+            << onTwo.StepHalvings << " rejected trials\n";
+  EXPECT_GT(onTwo.StepHalvings, 0); // the line search did reject steps
+  EXPECT_EQ(onTwo.Iterations, onOne.Iterations);
+  EXPECT_EQ(onTwo.StepHalvings, onOne.StepHalvings);
+  EXPECT_EQ((onTwo.Heights - onOne.Heights).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((onTwo.CellCentroids - onOne.CellCentroids).cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(SemiDiscreteOMT, ReportsNonConvergenceAbortAndBadInput)
