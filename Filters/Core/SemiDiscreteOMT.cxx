@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -333,9 +334,20 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
         const bool pair = speculate && k + 1 < exponents.size();
         if (pair)
         {
-          std::thread second([&]() { evaluate(exponents[k + 1], 1, trials[1]); });
+          std::thread second;
+          try
+          {
+            second = std::thread([&]() { evaluate(exponents[k + 1], 1, trials[1]); });
+          }
+          catch (const std::system_error&)
+          {
+            evaluate(exponents[k + 1], 1, trials[1]); // no thread to be had: in turn
+          }
           evaluate(exponents[k], 1, trials[0]);
-          second.join();
+          if (second.joinable())
+          {
+            second.join();
+          }
         }
         else
         {

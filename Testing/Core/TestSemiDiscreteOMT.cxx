@@ -207,8 +207,8 @@ TEST(SemiDiscreteOMT, ConvergesWithSitesOneE11Apart)
 
 // A conformal map of a long tube squeezes the sites towards one point. Here
 // the sites are p |p|^7 for uniform random points p, with equal targets, so
-// the central cells start at 1e-12 of their targets and the damping cuts the
-// plain Newton step to what they can grow without emptying a cell. Aiming the
+// the central cells start at a tiny share of their targets and the damping
+// cuts the plain Newton step to what they can grow without emptying a cell. Aiming the
 // compressed cells at the geometric mean of area and target
 // (NewtonRightHandSide) converges in 18 Newton steps; the plain residual took
 // 35 (and 26 against 15 for p |p|^5).
