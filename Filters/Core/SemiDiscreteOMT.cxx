@@ -217,6 +217,13 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
   int iteration = 0;
   double lastStep = 1.0;
   int trialsLastStep = 2; // trial steps of the last Newton step (2: speculate from the start)
+  // The line search's coarse exponents after the first four: down by 8 to the lowest, 60.
+  constexpr int LowestExponent = 60;
+  std::vector<int> coarseExponents;
+  for (int exponent = 11; exponent <= LowestExponent + 7; exponent += 8)
+  {
+    coarseExponents.push_back(std::min(exponent, LowestExponent));
+  }
   for (; error >= options.Tolerance; ++iteration)
   {
     if (iteration >= options.MaximumIterations)
@@ -317,18 +324,19 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
     DiskPowerDiagram best;
     Eigen::VectorXd bestWeights, bestWeightsLow;
     double bestResidual = 0.0;
-    int accepted = -1;
     int rejected = -1;
     int trialsThisStep = 0;
-    // The exponents in order up to the first accepted one. Where the last
+    // The exponents in order up to the first accepted one, which it returns
+    // (-1: none; the rejected ones set rejected). Where the last
     // Newton step needed more than one trial, two are computed at once, on
     // two threads (the second is wasted when the first is accepted): the
     // regular triangulation of each runs on one core. The outcome is that
     // of one trial at a time.
     const bool speculate =
       options.NumberOfThreads != 1 && std::thread::hardware_concurrency() > 1 && trialsLastStep > 1;
-    auto tryInOrder = [&](const std::vector<int>& exponents)
+    auto firstAccepted = [&](const std::vector<int>& exponents)
     {
+      int accepted = -1;
       for (std::size_t k = 0; k < exponents.size() && accepted < 0 && status.Ok();)
       {
         const bool pair = speculate && k + 1 < exponents.size();
@@ -376,38 +384,31 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
           }
         }
       }
+      return accepted;
     };
-    constexpr int LowestExponent = 60;
     auto search = [&]()
     {
       rejected = -1;
-      tryInOrder({ 0, 1, 2, 3 });
-      std::vector<int> coarse;
-      for (int exponent = 11; exponent <= LowestExponent + 7; exponent += 8)
+      int accepted = firstAccepted({ 0, 1, 2, 3 });
+      if (accepted < 0)
       {
-        coarse.push_back(std::min(exponent, LowestExponent));
+        accepted = firstAccepted(coarseExponents);
       }
-      tryInOrder(coarse);
       while (accepted > rejected + 1 && status.Ok())
       {
         const int middle = (accepted + rejected) / 2;
-        const int last = accepted;
-        accepted = -1;
-        tryInOrder({ middle });
-        if (accepted < 0 && status.Ok())
-        {
-          accepted = last;
-        }
+        accepted = firstAccepted({ middle }) == middle ? middle : accepted;
       }
+      return accepted;
     };
-    search();
+    int accepted = search();
     if (accepted < 0 && !plain && status.Ok())
     {
       // The plain direction, whose damped steps converge globally (KMT).
       plain = true;
-      rhs = targetAreas - diagram.CellAreas;
+      rhs = -areaResidual;
       direction = solver.Solve(rhs).col(0);
-      search();
+      accepted = search();
     }
     if (!status.Ok())
     {
