@@ -39,6 +39,15 @@ Eigen::MatrixXd RandomSitesInDisk(int n, unsigned seed)
   return sites;
 }
 
+/// Every cell within 1e-8 of its target, relatively (areas and targets #S).
+void ExpectCellsAtTargets(const Eigen::VectorXd& areas, const Eigen::VectorXd& targets)
+{
+  for (Eigen::Index i = 0; i < targets.size(); ++i)
+  {
+    EXPECT_NEAR(areas(i) / targets(i), 1.0, 1e-8) << "cell " << i;
+  }
+}
+
 /// Sites p |p|^exponent of n uniform random points p of the disk: squeezed
 /// towards the centre as by the conformal map of a long tube.
 Eigen::MatrixXd CompressedSites(int n, int exponent)
@@ -158,10 +167,7 @@ TEST(SemiDiscreteOMT, MeasureIsPreservedCellByCell)
   ASSERT_TRUE(
     ComputeDiskPowerDiagram(sites, sites.rowwise().squaredNorm() + 2.0 * result.Heights, &check)
       .Ok());
-  for (int i = 0; i < n; ++i)
-  {
-    EXPECT_NEAR(check.CellAreas(i) / targets(i), 1.0, 1e-8) << "cell " << i;
-  }
+  ExpectCellsAtTargets(check.CellAreas, targets);
   EXPECT_NEAR(result.Heights.dot(targets), 0.0, 1e-12);
 }
 
@@ -199,10 +205,7 @@ TEST(SemiDiscreteOMT, ConvergesWithSitesOneE11Apart)
             << result.StepHalvings << " halvings, error " << result.MaxRelativeAreaError << "\n";
   EXPECT_LT(result.MaxRelativeAreaError, options.Tolerance);
   EXPECT_LE(result.Iterations, 50);
-  for (int i = 0; i < spread + 4; ++i)
-  {
-    EXPECT_NEAR(result.CellAreas(i) / targets(i), 1.0, 1e-8) << "cell " << i;
-  }
+  ExpectCellsAtTargets(result.CellAreas, targets);
 }
 
 // A conformal map of a long tube squeezes the sites towards one point. Here
@@ -225,10 +228,7 @@ TEST(SemiDiscreteOMT, CompressedStartConvergesInFewSteps)
             << result.StepHalvings << " halvings, error " << result.MaxRelativeAreaError << "\n";
   EXPECT_LT(result.MaxRelativeAreaError, options.Tolerance);
   EXPECT_LE(result.Iterations, 22);
-  for (int i = 0; i < n; ++i)
-  {
-    EXPECT_NEAR(result.CellAreas(i) / targets(i), 1.0, 1e-8) << "cell " << i;
-  }
+  ExpectCellsAtTargets(result.CellAreas, targets);
 }
 
 // Two trial steps of the damped line search run at once on two threads where
