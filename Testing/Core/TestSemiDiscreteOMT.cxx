@@ -15,6 +15,7 @@
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace
@@ -46,6 +47,23 @@ void ExpectCellsAtTargets(const Eigen::VectorXd& areas, const Eigen::VectorXd& t
   {
     EXPECT_NEAR(areas(i) / targets(i), 1.0, 1e-8) << "cell " << i;
   }
+}
+
+/// Solves the transport with the default options and expects it converged
+/// within maximumIterations Newton steps, every cell at its target; prints
+/// the figures under label.
+void ExpectConvergence(const Eigen::MatrixXd& sites, const Eigen::VectorXd& targets,
+  const std::string& label, int maximumIterations)
+{
+  OMTOptions options;
+  OMTResult result;
+  const Status status = SolveSemiDiscreteOMTOnDisk(sites, targets, options, &result);
+  ASSERT_TRUE(status.Ok()) << status.Message;
+  std::cout << "[ figures  ] " << label << ": " << result.Iterations << " Newton steps, "
+            << result.StepHalvings << " halvings, error " << result.MaxRelativeAreaError << "\n";
+  EXPECT_LT(result.MaxRelativeAreaError, options.Tolerance);
+  EXPECT_LE(result.Iterations, maximumIterations);
+  ExpectCellsAtTargets(result.CellAreas, targets);
 }
 
 /// Sites p |p|^exponent of n uniform random points p of the disk: squeezed
@@ -197,15 +215,7 @@ TEST(SemiDiscreteOMT, ConvergesWithSitesOneE11Apart)
   }
   targets.tail(4) *= 1e-3; // and small targets next to big ones
   targets *= Pi / targets.sum();
-  OMTOptions options;
-  OMTResult result;
-  const Status status = SolveSemiDiscreteOMTOnDisk(sites, targets, options, &result);
-  ASSERT_TRUE(status.Ok()) << status.Message;
-  std::cout << "[ figures  ] cluster 1e-11 apart: " << result.Iterations << " Newton steps, "
-            << result.StepHalvings << " halvings, error " << result.MaxRelativeAreaError << "\n";
-  EXPECT_LT(result.MaxRelativeAreaError, options.Tolerance);
-  EXPECT_LE(result.Iterations, 50);
-  ExpectCellsAtTargets(result.CellAreas, targets);
+  ExpectConvergence(sites, targets, "cluster 1e-11 apart", 50);
 }
 
 // A conformal map of a long tube squeezes the sites towards one point. Here
@@ -219,16 +229,7 @@ TEST(SemiDiscreteOMT, CompressedStartConvergesInFewSteps)
 {
   const int n = 3000;
   const Eigen::MatrixXd sites = CompressedSites(n, 7);
-  const Eigen::VectorXd targets = Eigen::VectorXd::Constant(n, Pi / n);
-  OMTOptions options;
-  OMTResult result;
-  const Status status = SolveSemiDiscreteOMTOnDisk(sites, targets, options, &result);
-  ASSERT_TRUE(status.Ok()) << status.Message;
-  std::cout << "[ figures  ] compressed start: " << result.Iterations << " Newton steps, "
-            << result.StepHalvings << " halvings, error " << result.MaxRelativeAreaError << "\n";
-  EXPECT_LT(result.MaxRelativeAreaError, options.Tolerance);
-  EXPECT_LE(result.Iterations, 22);
-  ExpectCellsAtTargets(result.CellAreas, targets);
+  ExpectConvergence(sites, Eigen::VectorXd::Constant(n, Pi / n), "compressed start", 22);
 }
 
 // Two trial steps of the damped line search run at once on two threads where
