@@ -4,13 +4,17 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_2.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -20,7 +24,93 @@ namespace omtparam
 
 namespace
 {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+/// Sign of the power test of t against the power circle of p, q, r
+/// ({x, y, weight} each), evaluated in double with a forward error bound:
+/// +1 or -1 where that sign is certain, 0 where it is not (then the exact
+/// predicate decides). The determinant and the lifted coordinate are those of
+/// CGAL's power_side_of_oriented_power_circleC2: rows (dx, dy, dz) of p, q, r
+/// translated by t, dz = dx^2 + dy^2 - (w - w_t).
+int CertainPowerSide(const double* p, const double* q, const double* r, const double* t)
+{
+  double dx[3], dy[3], dz[3], m[3]; // m bounds |dz| and scales its rounding error
+  const double* rows[3] = { p, q, r };
+  for (int k = 0; k < 3; ++k)
+  {
+    dx[k] = rows[k][0] - t[0];
+    dy[k] = rows[k][1] - t[1];
+    const double squared = dx[k] * dx[k] + dy[k] * dy[k];
+    const double dw = rows[k][2] - t[2];
+    dz[k] = squared - dw;
+    m[k] = squared + std::abs(dw);
+  }
+  const double det = dx[0] * (dy[1] * dz[2] - dy[2] * dz[1]) -
+    dy[0] * (dx[1] * dz[2] - dx[2] * dz[1]) + dz[0] * (dx[1] * dy[2] - dx[2] * dy[1]);
+  // The permanent of |entries| (m for |dz|) bounds the error: the entries'
+  // own rounding moves the determinant by at most 7 units in the last place
+  // (u) of it (2 for dx, dy, 5 for dz), the products and sums by 5 more;
+  // 1e-14 is ~45 u. The bound is relative, so it is used only away from
+  // underflow and overflow (entries below 1e30, permanent above 1e-200: an
+  // underflowed product then errs by < 1e-260); non-finite values fail every
+  // comparison.
+  const double ax[3] = { std::abs(dx[0]), std::abs(dx[1]), std::abs(dx[2]) };
+  const double ay[3] = { std::abs(dy[0]), std::abs(dy[1]), std::abs(dy[2]) };
+  const double largest = std::max({ ax[0], ax[1], ax[2], ay[0], ay[1], ay[2], m[0], m[1], m[2] });
+  const double permanent = ax[0] * (ay[1] * m[2] + ay[2] * m[1]) +
+    ay[0] * (ax[1] * m[2] + ax[2] * m[1]) + m[0] * (ax[1] * ay[2] + ax[2] * ay[1]);
+  if (!(largest < 1e30 && permanent > 1e-200))
+  {
+    return 0;
+  }
+  const double bound = 1e-14 * permanent;
+  return det > bound ? 1 : (det < -bound ? -1 : 0);
+}
+
+/// Epick with CertainPowerSide in front of the power test of four weighted
+/// points, which Epick evaluates in interval arithmetic (it has no static
+/// filter for it, unlike the unweighted in-circle test): that test was ~10 %
+/// of the CPU time at 100k faces (perf, aphrodite_disk). The signs are exact
+/// either way, so the triangulation is the one Epick builds.
+struct Kernel : public Epick
+{
+  struct Power_side_of_oriented_power_circle_2
+  {
+    using result_type = CGAL::Oriented_side;
+    using WeightedPoint = Epick::Weighted_point_2;
+
+    CGAL::Oriented_side operator()(const WeightedPoint& p, const WeightedPoint& q,
+      const WeightedPoint& r, const WeightedPoint& t) const
+    {
+      const double values[4][3] = { { p.x(), p.y(), p.weight() }, { q.x(), q.y(), q.weight() },
+        { r.x(), r.y(), r.weight() }, { t.x(), t.y(), t.weight() } };
+      const int sign = CertainPowerSide(values[0], values[1], values[2], values[3]);
+      if (sign != 0)
+      {
+        return sign > 0 ? CGAL::ON_POSITIVE_SIDE : CGAL::ON_NEGATIVE_SIDE;
+      }
+      return Epick().power_side_of_oriented_power_circle_2_object()(p, q, r, t);
+    }
+
+    // The degenerate forms (collinear points, one dimension) are rare: Epick's.
+    CGAL::Oriented_side operator()(
+      const WeightedPoint& p, const WeightedPoint& q, const WeightedPoint& t) const
+    {
+      return Epick().power_side_of_oriented_power_circle_2_object()(p, q, t);
+    }
+
+    CGAL::Oriented_side operator()(const WeightedPoint& p, const WeightedPoint& t) const
+    {
+      return Epick().power_side_of_oriented_power_circle_2_object()(p, t);
+    }
+  };
+
+  Power_side_of_oriented_power_circle_2 power_side_of_oriented_power_circle_2_object() const
+  {
+    return Power_side_of_oriented_power_circle_2();
+  }
+};
+
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel,
   CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
 using FaceBase = CGAL::Triangulation_face_base_with_info_2<int, Kernel,
@@ -28,7 +118,7 @@ using FaceBase = CGAL::Triangulation_face_base_with_info_2<int, Kernel,
 using DataStructure = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using RegularTriangulation = CGAL::Regular_triangulation_2<Kernel, DataStructure>;
 using WeightedPoint = RegularTriangulation::Weighted_point;
-using BarePoint = Kernel::Point_2;
+using BarePoint = Epick::Point_2;
 
 constexpr double TwoPi = 2.0 * Pi;
 constexpr double Infinity = std::numeric_limits<double>::infinity();
@@ -210,9 +300,45 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
     sites, weights, Eigen::VectorXd::Zero(weights.size()), diagram, numberOfThreads);
 }
 
+int PowerSideOfOrientedPowerCircle(
+  const double p[3], const double q[3], const double r[3], const double t[3], bool filtered)
+{
+  if (filtered)
+  {
+    const int sign = CertainPowerSide(p, q, r, t);
+    if (sign != 0)
+    {
+      return sign;
+    }
+  }
+  auto point = [](const double* v) { return WeightedPoint(BarePoint(v[0], v[1]), v[2]); };
+  return static_cast<int>(
+    Epick().power_side_of_oriented_power_circle_2_object()(point(p), point(q), point(r), point(t)));
+}
+
+std::vector<int> PowerDiagramInsertionOrder(const Eigen::MatrixXd& sites)
+{
+  const std::size_t n = static_cast<std::size_t>(sites.rows());
+  std::vector<BarePoint> points;
+  points.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    points.emplace_back(
+      sites(static_cast<Eigen::Index>(i), 0), sites(static_cast<Eigen::Index>(i), 1));
+  }
+  // The sort of Regular_triangulation_2::insert(first, last): indices sorted
+  // by their points, after CGAL's fixed-seed shuffle, so the same order.
+  std::vector<std::size_t> indices(n);
+  std::iota(indices.begin(), indices.end(), std::size_t(0));
+  using Traits =
+    CGAL::Spatial_sort_traits_adapter_2<Epick, CGAL::Pointer_property_map<BarePoint>::type>;
+  CGAL::spatial_sort(indices.begin(), indices.end(), Traits(CGAL::make_property_map(points)));
+  return std::vector<int>(indices.begin(), indices.end());
+}
+
 Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
   const Eigen::VectorXd& weightCorrections, DiskPowerDiagram* diagram, int numberOfThreads,
-  bool stopAtEmptyCell)
+  bool stopAtEmptyCell, const std::vector<int>* insertionOrder)
 {
   if (diagram == nullptr)
   {
@@ -223,6 +349,11 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
   {
     return Status(StatusCode::InvalidParameter,
       "ComputeDiskPowerDiagram: expected #S by 2 sites and #S weights");
+  }
+  if (insertionOrder != nullptr && static_cast<Eigen::Index>(insertionOrder->size()) != n)
+  {
+    return Status(StatusCode::InvalidParameter,
+      "ComputeDiskPowerDiagram: the insertion order does not have one entry per site");
   }
   if (!sites.allFinite() || !weights.allFinite() || !weightCorrections.allFinite())
   {
@@ -244,17 +375,26 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
     return Status::Success();
   }
 
-  // 1. Regular triangulation (spatially sorted insertion).
-  std::vector<std::pair<WeightedPoint, int>> input;
-  input.reserve(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i)
+  // 1. Regular triangulation, inserted in spatial order, each site located
+  // from the face of the last one inserted (as CGAL's range insertion does).
+  std::vector<int> sortedHere;
+  if (insertionOrder == nullptr)
   {
-    input.emplace_back(
-      WeightedPoint(BarePoint(sites(i, 0), sites(i, 1)), weights(i)), static_cast<int>(i));
+    sortedHere = PowerDiagramInsertionOrder(sites);
+    insertionOrder = &sortedHere;
   }
   RegularTriangulation rt;
-  rt.insert(input.begin(), input.end());
-  std::vector<std::pair<WeightedPoint, int>>().swap(input);
+  RegularTriangulation::Face_handle hint;
+  for (const int i : *insertionOrder)
+  {
+    const RegularTriangulation::Vertex_handle v =
+      rt.insert(WeightedPoint(BarePoint(sites(i, 0), sites(i, 1)), weights(i)), hint);
+    if (v != RegularTriangulation::Vertex_handle()) // null: the site is hidden
+    {
+      v->info() = i;
+      hint = v->face();
+    }
+  }
 
   const double* X = sites.data();
   const double* Y = sites.data() + n;

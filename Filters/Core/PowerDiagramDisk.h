@@ -21,6 +21,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace omtparam
 {
 
@@ -76,9 +78,30 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
 ///         Complete false, NumberOfHiddenSites set and every cell area 0: a
 ///         line search that rejects any empty cell needs no more (the cell
 ///         integrals skipped were ~15 % of a diagram on aphrodite_disk)
+///   insertionOrder  PowerDiagramInsertionOrder(sites), computed once by a
+///         caller that computes many diagrams of the same sites; null: sorted
+///         here
 Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
   const Eigen::VectorXd& weightCorrections, DiskPowerDiagram* diagram, int numberOfThreads = 0,
-  bool stopAtEmptyCell = false);
+  bool stopAtEmptyCell = false, const std::vector<int>* insertionOrder = nullptr);
+
+/// The order in which ComputeDiskPowerDiagram inserts the sites into the
+/// regular triangulation: CGAL's spatial sort (Hilbert order) of the points,
+/// which depends on their positions alone. The OMT computes ~50 diagrams of
+/// the same sites with other weights; sorting once instead of per diagram
+/// saves ~4 % of the CPU time at 100k faces (perf, aphrodite_disk), and the
+/// triangulation is the same.
+///   sites  #S by 2
+/// Returns #S site indices, each once.
+std::vector<int> PowerDiagramInsertionOrder(const Eigen::MatrixXd& sites);
+
+/// The power test of the regular triangulation: the side of t (+1, 0, -1 as
+/// CGAL::Oriented_side) of the power circle of p, q, r, each {x, y, weight}.
+///   filtered  true: through the double-precision filter the diagram uses,
+///             the exact test only where the filter is not certain; false:
+///             CGAL Epick's test alone. Both must give the same sign (tests).
+int PowerSideOfOrientedPowerCircle(
+  const double p[3], const double q[3], const double r[3], const double t[3], bool filtered);
 
 } // namespace omtparam
 

@@ -177,9 +177,11 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
   // double w ~ 0.1 carries (PowerDiagramDisk.h).
   Eigen::VectorXd weights = Eigen::VectorXd::Zero(n);
   Eigen::VectorXd weightsLow = Eigen::VectorXd::Zero(n);
+  // The sites never move: every diagram inserts them in the same order.
+  const std::vector<int> insertionOrder = PowerDiagramInsertionOrder(sites);
   DiskPowerDiagram diagram;
-  Status status =
-    ComputeDiskPowerDiagram(sites, weights, weightsLow, &diagram, options.NumberOfThreads);
+  Status status = ComputeDiskPowerDiagram(
+    sites, weights, weightsLow, &diagram, options.NumberOfThreads, false, &insertionOrder);
   if (!status.Ok())
   {
     return status;
@@ -298,7 +300,7 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
         // it finds one (most rejected trials: exterior-loop cells pushed out
         // of the disk).
         trial.Outcome = ComputeDiskPowerDiagram(
-          sites, trial.Weights, trial.WeightsLow, &trial.Diagram, threads, true);
+          sites, trial.Weights, trial.WeightsLow, &trial.Diagram, threads, true, &insertionOrder);
         if (!trial.Outcome.Ok() || !trial.Diagram.Complete)
         {
           return;

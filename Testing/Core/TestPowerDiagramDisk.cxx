@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -391,4 +392,107 @@ TEST(PowerDiagramDisk, DoubleDoubleWeightsResolveSitesOneE11Apart)
   std::cout << "[ figures  ] sites 1e-11 apart: relative cap error "
             << diagram.CellAreas(1) / cap - 1.0 << " (double-double weights), "
             << rounded.CellAreas(1) / cap - 1.0 << " (weights rounded to double)\n";
+}
+
+TEST(PowerDiagramDisk, FilteredPowerTestHasTheExactSign)
+{
+  // Quadruples on or next to a common power circle, where a filter whose
+  // error bound is too small would get the sign wrong: lifted points
+  // (dx, dy, dz) on a plane through t's (exact zeros, from coordinates on a
+  // 2^-10 grid), then one weight moved by 1-4 units in the last place, and
+  // the same at the scale of the compressed sites of the transport (offsets
+  // of 1e-9 around weights of ~0.1; not exact zeros there).
+  using omtparam::PowerSideOfOrientedPowerCircle;
+  std::mt19937 generator(7);
+  std::uniform_int_distribution<int> grid(-1024, 1024);
+  std::uniform_int_distribution<int> slope(-32, 32);
+  std::uniform_int_distribution<int> ulps(-4, 4);
+  int cases = 0, zeros = 0, disagreements = 0;
+  for (int scaleIndex = 0; scaleIndex < 2; ++scaleIndex)
+  {
+    const double scale = scaleIndex == 0 ? 1.0 / 1024.0 : 1e-9 / 1024.0;
+    for (int k = 0; k < 20000; ++k)
+    {
+      double t[3] = { 0.5 * grid(generator) / 1024.0, 0.5 * grid(generator) / 1024.0,
+        0.125 + grid(generator) / 1024.0 };
+      const double alpha = slope(generator) / 16.0, beta = slope(generator) / 16.0;
+      double rows[3][3];
+      for (auto& row : rows)
+      {
+        const double dx = scale * grid(generator), dy = scale * grid(generator);
+        row[0] = t[0] + dx;
+        row[1] = t[1] + dy;
+        const double ex = row[0] - t[0], ey = row[1] - t[1];
+        row[2] = t[2] + ex * ex + ey * ey - (alpha * ex + beta * ey);
+      }
+      const int moved = k % 4;
+      for (int step = ulps(generator); step != 0; step += step > 0 ? -1 : 1)
+      {
+        double& w = moved < 3 ? rows[moved][2] : t[2];
+        w = std::nextafter(w, step > 0 ? 2.0 : -2.0);
+      }
+      const int exact = PowerSideOfOrientedPowerCircle(rows[0], rows[1], rows[2], t, false);
+      const int filtered = PowerSideOfOrientedPowerCircle(rows[0], rows[1], rows[2], t, true);
+      ++cases;
+      zeros += exact == 0 ? 1 : 0;
+      disagreements += exact != filtered ? 1 : 0;
+    }
+  }
+  // Cocircular points with equal weights, and random ones.
+  const double circle[4][3] = { { 0.3, 0.4, 0.25 }, { 0.5, 0.0, 0.25 }, { 0.4, -0.3, 0.25 },
+    { 0.0, 0.5, 0.25 } };
+  EXPECT_EQ(PowerSideOfOrientedPowerCircle(circle[0], circle[1], circle[2], circle[3], true),
+    PowerSideOfOrientedPowerCircle(circle[0], circle[1], circle[2], circle[3], false));
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (int k = 0; k < 20000; ++k)
+  {
+    double v[4][3];
+    for (auto& row : v)
+    {
+      row[0] = uniform(generator);
+      row[1] = uniform(generator);
+      row[2] = uniform(generator);
+    }
+    ++cases;
+    disagreements += PowerSideOfOrientedPowerCircle(v[0], v[1], v[2], v[3], true) !=
+        PowerSideOfOrientedPowerCircle(v[0], v[1], v[2], v[3], false)
+      ? 1
+      : 0;
+  }
+  std::cout << "[ figures  ] power test: " << cases << " quadruples, " << zeros
+            << " exactly on the circle, " << disagreements << " disagreements\n";
+  EXPECT_GT(zeros, 1000);
+  EXPECT_EQ(disagreements, 0);
+}
+
+TEST(PowerDiagramDisk, GivenInsertionOrderGivesTheSameDiagram)
+{
+  const Eigen::MatrixXd sites = RandomSitesInDisk(3000, 0.99, 11);
+  std::mt19937 generator(12);
+  std::uniform_real_distribution<double> uniform(0.0, 1e-3);
+  Eigen::VectorXd weights(sites.rows());
+  for (Eigen::Index i = 0; i < sites.rows(); ++i)
+  {
+    weights(i) = uniform(generator);
+  }
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sites.rows());
+  const std::vector<int> order = omtparam::PowerDiagramInsertionOrder(sites);
+  std::vector<int> sorted(order);
+  std::sort(sorted.begin(), sorted.end());
+  for (int i = 0; i < static_cast<int>(sorted.size()); ++i)
+  {
+    ASSERT_EQ(sorted[static_cast<std::size_t>(i)], i);
+  }
+  DiskPowerDiagram sortedHere, given;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, weights, zero, &sortedHere).Ok());
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, weights, zero, &given, 0, false, &order).Ok());
+  EXPECT_GT(sortedHere.NumberOfHiddenSites, 0); // the hidden-site path is exercised
+  EXPECT_EQ(sortedHere.NumberOfHiddenSites, given.NumberOfHiddenSites);
+  EXPECT_EQ((sortedHere.CellAreas - given.CellAreas).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((sortedHere.CellCentroids - given.CellCentroids).cwiseAbs().maxCoeff(), 0.0);
+  ASSERT_EQ(sortedHere.Edges.rows(), given.Edges.rows());
+  EXPECT_EQ((sortedHere.Edges - given.Edges).cwiseAbs().maxCoeff(), 0);
+  const std::vector<int> tooShort(order.begin(), order.end() - 1);
+  EXPECT_EQ(ComputeDiskPowerDiagram(sites, weights, zero, &given, 0, false, &tooShort).Code,
+    omtparam::StatusCode::InvalidParameter);
 }
