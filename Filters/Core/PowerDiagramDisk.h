@@ -7,8 +7,9 @@
 // for the OMT heights h of the paper (cell = argmax <x, y_i> + h_i) the weight
 // is w_i = |y_i|^2 + 2 h_i, and w = 0 is the Voronoi diagram. The
 // combinatorics come from CGAL's Regular_triangulation_2 (exact predicates,
-// inexact constructions); all geometry (power centres, clipped power edges,
-// circular arcs, areas, centroids) is then evaluated from the weights,
+// the power test filtered in double first; inexact constructions); all
+// geometry (power centres, clipped power edges, circular arcs, areas,
+// centroids) is then evaluated from the weights,
 // relative to each cell's own site, so that the areas of tiny cells keep their
 // relative accuracy. Arcs of the circle inside a cell are the intersection of
 // the arcs that each of its half-planes cuts from the circle, which makes every
