@@ -350,10 +350,25 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
     return Status(StatusCode::InvalidParameter,
       "ComputeDiskPowerDiagram: expected #S by 2 sites and #S weights");
   }
-  if (insertionOrder != nullptr && static_cast<Eigen::Index>(insertionOrder->size()) != n)
+  if (insertionOrder != nullptr)
   {
-    return Status(StatusCode::InvalidParameter,
-      "ComputeDiskPowerDiagram: the insertion order does not have one entry per site");
+    // A permutation of the sites, or an index out of range would be read.
+    std::vector<bool> seen(static_cast<std::size_t>(n), false);
+    bool permutation = static_cast<Eigen::Index>(insertionOrder->size()) == n;
+    for (std::size_t k = 0; permutation && k < insertionOrder->size(); ++k)
+    {
+      const int i = (*insertionOrder)[k];
+      permutation = i >= 0 && i < n && !seen[static_cast<std::size_t>(i)];
+      if (permutation)
+      {
+        seen[static_cast<std::size_t>(i)] = true;
+      }
+    }
+    if (!permutation)
+    {
+      return Status(StatusCode::InvalidParameter,
+        "ComputeDiskPowerDiagram: the insertion order is not a permutation of the sites");
+    }
   }
   if (!sites.allFinite() || !weights.allFinite() || !weightCorrections.allFinite())
   {

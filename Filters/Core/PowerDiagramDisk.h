@@ -81,7 +81,7 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
 ///         integrals skipped were ~15 % of a diagram on aphrodite_disk)
 ///   insertionOrder  PowerDiagramInsertionOrder(sites), computed once by a
 ///         caller that computes many diagrams of the same sites; null: sorted
-///         here
+///         here; anything but a permutation of the sites is InvalidParameter
 Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
   const Eigen::VectorXd& weightCorrections, DiskPowerDiagram* diagram, int numberOfThreads = 0,
   bool stopAtEmptyCell = false, const std::vector<int>* insertionOrder = nullptr);

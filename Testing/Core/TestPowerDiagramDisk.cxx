@@ -495,4 +495,11 @@ TEST(PowerDiagramDisk, GivenInsertionOrderGivesTheSameDiagram)
   const std::vector<int> tooShort(order.begin(), order.end() - 1);
   EXPECT_EQ(ComputeDiskPowerDiagram(sites, weights, zero, &given, 0, false, &tooShort).Code,
     omtparam::StatusCode::InvalidParameter);
+  std::vector<int> repeated(order), outOfRange(order);
+  repeated[5] = repeated[6];
+  outOfRange[7] = static_cast<int>(sites.rows());
+  EXPECT_EQ(ComputeDiskPowerDiagram(sites, weights, zero, &given, 0, false, &repeated).Code,
+    omtparam::StatusCode::InvalidParameter);
+  EXPECT_EQ(ComputeDiskPowerDiagram(sites, weights, zero, &given, 0, false, &outOfRange).Code,
+    omtparam::StatusCode::InvalidParameter);
 }
