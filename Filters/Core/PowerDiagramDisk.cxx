@@ -72,7 +72,7 @@ int CertainPowerSide(const double* p, const double* q, const double* r, const do
 /// filter for it, unlike the unweighted in-circle test): that test was ~10 %
 /// of the CPU time at 100k faces (perf, aphrodite_disk). The signs are exact
 /// either way, so the triangulation is the one Epick builds.
-struct Kernel : public Epick
+struct EpickWithFilteredPowerTest : public Epick
 {
   struct Power_side_of_oriented_power_circle_2
   {
@@ -111,6 +111,7 @@ struct Kernel : public Epick
   }
 };
 
+using Kernel = EpickWithFilteredPowerTest;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel,
   CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
 using FaceBase = CGAL::Triangulation_face_base_with_info_2<int, Kernel,

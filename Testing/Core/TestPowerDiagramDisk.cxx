@@ -438,11 +438,12 @@ TEST(PowerDiagramDisk, FilteredPowerTestHasTheExactSign)
       disagreements += exact != filtered ? 1 : 0;
     }
   }
-  // Cocircular points with equal weights, and random ones.
-  const double circle[4][3] = { { 0.3, 0.4, 0.25 }, { 0.5, 0.0, 0.25 }, { 0.4, -0.3, 0.25 },
-    { 0.0, 0.5, 0.25 } };
-  EXPECT_EQ(PowerSideOfOrientedPowerCircle(circle[0], circle[1], circle[2], circle[3], true),
-    PowerSideOfOrientedPowerCircle(circle[0], circle[1], circle[2], circle[3], false));
+  // Four points exactly on a circle (3-4-5 triangles scaled by 1/8), equal
+  // weights: on the power circle, 0 both ways. Then random quadruples.
+  const double circle[4][3] = { { 0.375, 0.5, 0.25 }, { 0.625, 0.0, 0.25 }, { 0.5, -0.375, 0.25 },
+    { 0.0, 0.625, 0.25 } };
+  EXPECT_EQ(PowerSideOfOrientedPowerCircle(circle[0], circle[1], circle[2], circle[3], false), 0);
+  EXPECT_EQ(PowerSideOfOrientedPowerCircle(circle[0], circle[1], circle[2], circle[3], true), 0);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   for (int k = 0; k < 20000; ++k)
   {
