@@ -61,6 +61,7 @@
 #include "Distortion.h"
 #include "MeshTopology.h"
 #include "SparseSolver.h"
+#include "Threads.h"
 
 #include <Eigen/SparseCore>
 
@@ -812,17 +813,9 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
     steps[h] = RefineFaceAreas(F, targets, exteriorLoop, slideExteriorLoop, holes, holeTargets,
       innerLoops, maximumSteps, ordering, halfUV[h], frozenInHalf[h]);
   };
-  if (options.NumberOfThreads != 1 && std::thread::hardware_concurrency() != 1)
-  {
-    std::thread upper(refineHalf, 1);
-    refineHalf(0);
-    upper.join();
-  }
-  else
-  {
-    refineHalf(0);
-    refineHalf(1);
-  }
+  RunPair(
+    options.NumberOfThreads != 1 && std::thread::hardware_concurrency() != 1,
+    [&]() { refineHalf(0); }, [&]() { refineHalf(1); });
   for (int v = 0; v < nv; ++v)
   {
     for (int h = 0; h < 2; ++h)

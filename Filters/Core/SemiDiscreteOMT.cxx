@@ -2,6 +2,7 @@
 #include "SemiDiscreteOMT.h"
 
 #include "SparseSolver.h"
+#include "Threads.h"
 #include "TriangleMesh.h"
 
 #include <Eigen/SparseCore>
@@ -10,7 +11,6 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
-#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -344,20 +344,9 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
         const bool pair = speculate && k + 1 < exponents.size();
         if (pair)
         {
-          std::thread second;
-          try
-          {
-            second = std::thread([&]() { evaluate(exponents[k + 1], 1, trials[1]); });
-          }
-          catch (const std::system_error&)
-          {
-            evaluate(exponents[k + 1], 1, trials[1]); // no thread to be had: in turn
-          }
-          evaluate(exponents[k], 1, trials[0]);
-          if (second.joinable())
-          {
-            second.join();
-          }
+          RunPair(
+            true, [&]() { evaluate(exponents[k], 1, trials[0]); },
+            [&]() { evaluate(exponents[k + 1], 1, trials[1]); });
         }
         else
         {
