@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "SparseSolver.h"
 
+#include "SupernodalCholesky.h"
+
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 
@@ -17,6 +19,14 @@ namespace omtparam
 
 namespace
 {
+
+/// From this many unknowns on, patterns that change between factorizations
+/// (MinimumDegree: the Ricci flow's and the transport's) are factorized
+/// supernodally. Measured on triangulated grids (AMD, analysis and one
+/// numeric factorization): 25,600 unknowns 34 ms supernodal against 32 ms
+/// simplicial, 40,000 39 against 60 ms, 90,000 108 against 210 ms; the
+/// supernodal analysis costs more, its numeric factorization 1.6-2.4x less.
+constexpr int SupernodalThreshold = 30000;
 
 /// Fill-reducing ordering for Eigen's simplicial Cholesky (its Ordering
 /// concept): METIS nested dissection, or AMD without METIS and below
@@ -148,7 +158,11 @@ struct SparseCholeskySolver::Internals
   int Factorizations = 0;
   double MinimumPivot = 0.0;
   SparseOrdering Ordering = SparseOrdering::MinimumDegree;
-  // One factorization object per ordering (Eigen fixes it at compile time).
+  SparseFactorization Factorization = SparseFactorization::Automatic;
+  // Whether the current analysis is supernodal (Factor) or simplicial (an LDLT below).
+  bool Supernodal = false;
+  SupernodalCholesky Factor;
+  // One simplicial factorization object per ordering (Eigen fixes it at compile time).
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, NestedDissectionOrdering>
     NestedDissectionLDLT;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>
@@ -166,6 +180,38 @@ struct SparseCholeskySolver::Internals
   {
     return this->Ordering == SparseOrdering::MinimumDegree ? function(this->MinimumDegreeLDLT)
                                                            : function(this->NestedDissectionLDLT);
+  }
+
+  /// Whether a pattern of m unknowns is factorized supernodally.
+  bool ChooseSupernodal(int m) const
+  {
+    switch (this->Factorization)
+    {
+      case SparseFactorization::Simplicial:
+        return false;
+      case SparseFactorization::Supernodal:
+        return true;
+      default:
+        return this->Ordering == SparseOrdering::NestedDissection || m >= SupernodalThreshold;
+    }
+  }
+
+  /// The fill-reducing order of the lower triangle R (order[k]: the unknown
+  /// eliminated k-th), as the simplicial factorization computes it.
+  std::vector<int> FillReducingOrder(const Eigen::SparseMatrix<double>& R) const
+  {
+    const Eigen::SparseMatrix<double> full(R.selfadjointView<Eigen::Lower>());
+    NestedDissectionOrdering::PermutationType permutation;
+    if (this->Ordering == SparseOrdering::MinimumDegree)
+    {
+      Eigen::AMDOrdering<int>()(full, permutation);
+    }
+    else
+    {
+      NestedDissectionOrdering()(full, permutation);
+    }
+    return std::vector<int>(
+      permutation.indices().data(), permutation.indices().data() + permutation.size());
   }
 
   void BuildMaps(Eigen::Index n)
@@ -255,24 +301,47 @@ Status SparseCholeskySolver::Factorize(const Eigen::SparseMatrix<double>& A, dou
     std::equal(d.InnerIndex.begin(), d.InnerIndex.end(), R.innerIndexPtr());
   if (!samePattern)
   {
-    d.WithLDLT([&](auto& ldlt) { ldlt.analyzePattern(R); });
+    d.Supernodal = d.ChooseSupernodal(m);
+    if (d.Supernodal)
+    {
+      d.Factor.Analyze(R, d.FillReducingOrder(R));
+    }
+    else
+    {
+      d.WithLDLT([&](auto& ldlt) { ldlt.analyzePattern(R); });
+    }
     d.OuterIndex.assign(R.outerIndexPtr(), R.outerIndexPtr() + m + 1);
     d.InnerIndex.assign(R.innerIndexPtr(), R.innerIndexPtr() + R.nonZeros());
     d.Analysed = true;
     ++d.Analyses;
   }
-  const Eigen::ComputationInfo info = d.WithLDLT(
-    [&](auto& ldlt)
-    {
-      ldlt.factorize(R);
-      return ldlt.info();
-    });
   ++d.Factorizations;
-  if (info != Eigen::Success)
+  if (d.Supernodal)
   {
-    return Status(StatusCode::NumericalFailure, "sparse Cholesky factorization failed");
+    // L L^T: it stops at the first pivot that is not positive.
+    const bool positive = d.Factor.Factorize(R);
+    d.MinimumPivot = d.Factor.MinimumPivot();
+    if (!positive)
+    {
+      return Status(StatusCode::NumericalFailure,
+        "sparse Cholesky: matrix is not positive definite (a pivot is not positive)");
+    }
   }
-  d.MinimumPivot = m == 0 ? 1.0 : d.WithLDLT([](auto& ldlt) { return ldlt.vectorD().minCoeff(); });
+  else
+  {
+    const Eigen::ComputationInfo info = d.WithLDLT(
+      [&](auto& ldlt)
+      {
+        ldlt.factorize(R);
+        return ldlt.info();
+      });
+    if (info != Eigen::Success)
+    {
+      return Status(StatusCode::NumericalFailure, "sparse Cholesky factorization failed");
+    }
+    d.MinimumPivot =
+      m == 0 ? 1.0 : d.WithLDLT([](auto& ldlt) { return ldlt.vectorD().minCoeff(); });
+  }
   if (!(d.MinimumPivot > 0.0))
   {
     return Status(StatusCode::NumericalFailure,
@@ -297,11 +366,17 @@ Eigen::MatrixXd SparseCholeskySolver::Solve(const Eigen::MatrixXd& b) const
   {
     rb.row(i) = b.row(d.Full[static_cast<size_t>(i)]);
   }
-  const Eigen::MatrixXd rx =
-    d.WithLDLT([&](const auto& ldlt) { return Eigen::MatrixXd(ldlt.solve(rb)); });
+  if (d.Supernodal)
+  {
+    d.Factor.Solve(rb);
+  }
+  else
+  {
+    rb = d.WithLDLT([&](const auto& ldlt) { return Eigen::MatrixXd(ldlt.solve(rb)); });
+  }
   for (Eigen::Index i = 0; i < m; ++i)
   {
-    x.row(d.Full[static_cast<size_t>(i)]) = rx.row(i);
+    x.row(d.Full[static_cast<size_t>(i)]) = rb.row(i);
   }
   return x;
 }
@@ -314,6 +389,21 @@ void SparseCholeskySolver::SetOrdering(SparseOrdering ordering)
     this->Impl->Analysed = false;
     this->Impl->Factorized = false;
   }
+}
+
+void SparseCholeskySolver::SetFactorization(SparseFactorization factorization)
+{
+  if (factorization != this->Impl->Factorization)
+  {
+    this->Impl->Factorization = factorization;
+    this->Impl->Analysed = false;
+    this->Impl->Factorized = false;
+  }
+}
+
+bool SparseCholeskySolver::IsSupernodal() const
+{
+  return this->Impl->Analysed && this->Impl->Supernodal;
 }
 
 bool SparseCholeskySolver::HasNestedDissection()
@@ -331,6 +421,10 @@ Eigen::Index SparseCholeskySolver::FactorNonZeros() const
   if (!d.Factorized)
   {
     return 0;
+  }
+  if (d.Supernodal)
+  {
+    return d.Factor.FactorNonZeros();
   }
   return d.WithLDLT([](const auto& ldlt) { return ldlt.matrixL().nestedExpression().nonZeros(); });
 }

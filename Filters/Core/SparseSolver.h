@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Sparse Cholesky (LDL^T) solver for the symmetric positive semi-definite
-// systems of the Newton methods (Ricci-flow Hessian, OMT Hessian, layout
-// Laplacian). The symbolic analysis (fill-reducing ordering and elimination
-// tree) is done once and reused for every numeric refactorization with the
-// same sparsity pattern; it is redone only when the pattern changes. A gauge
-// (kernel such as the constant vector) is fixed by pinning unknowns to zero.
-// The fill-reducing ordering is AMD, or METIS nested dissection on request
-// (SparseOrdering).
+// Sparse Cholesky solver for the symmetric positive definite systems of the
+// Newton methods (Ricci-flow Hessian, OMT Hessian, layout Laplacian,
+// face-area refinement). The symbolic analysis (fill-reducing ordering,
+// elimination tree, supernodes) is done once and reused for every numeric
+// refactorization with the same sparsity pattern; it is redone only when the
+// pattern changes. A gauge (kernel such as the constant vector) is fixed by
+// pinning unknowns to zero. The fill-reducing ordering is AMD, or METIS
+// nested dissection on request (SparseOrdering); the factorization is
+// Eigen's simplicial LDL^T or a supernodal L L^T (SupernodalCholesky.h),
+// chosen by SparseFactorization.
 #ifndef OMTParam_Core_SparseSolver_h
 #define OMTParam_Core_SparseSolver_h
 
@@ -31,8 +33,24 @@ enum class SparseOrdering
   /// Nested dissection (METIS) where it is built in and the graph has at
   /// least 2000 nodes, AMD otherwise: less fill and faster factorizations
   /// for a pattern factorized many times (the face-area refinement), at
-  /// several times AMD's analysis cost.
+  /// several times AMD's analysis cost. Such patterns are factorized
+  /// supernodally at any size (SparseFactorization::Automatic).
   NestedDissection
+};
+
+/// Kind of numeric factorization.
+enum class SparseFactorization
+{
+  /// Supernodal for nested-dissection patterns (factorized many times) and
+  /// for patterns of at least 30,000 unknowns, simplicial otherwise (the
+  /// default): the supernodal analysis costs more, its numeric factorization
+  /// 1.6-2.9x less (Documentation/AlgorithmNotes-OMT.md, "A supernodal
+  /// factorization").
+  Automatic,
+  /// Eigen's simplicial (column by column) LDL^T.
+  Simplicial,
+  /// Supernodal L L^T in dense blocks (SupernodalCholesky).
+  Supernodal
 };
 
 class SparseCholeskySolver
@@ -50,6 +68,12 @@ public:
 
   /// The fill-reducing ordering (default MinimumDegree); changing it forces a new analysis.
   void SetOrdering(SparseOrdering ordering);
+
+  /// The kind of factorization (default Automatic); changing it forces a new analysis.
+  void SetFactorization(SparseFactorization factorization);
+
+  /// Whether the current analysis is supernodal (false before any).
+  bool IsSupernodal() const;
 
   /// Whether this build has METIS, i.e. NestedDissection is more than AMD.
   static bool HasNestedDissection();

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// SparseCholeskySolver: analysis reuse, the gauge pin, and the fill-reducing
-// orderings (nested dissection against AMD) on mesh-like graphs.
+// SparseCholeskySolver: analysis reuse, the gauge pin, the fill-reducing
+// orderings (nested dissection against AMD) on mesh-like graphs, and the
+// supernodal factorization against the simplicial one.
 #include "SparseSolver.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCore>
 
+#include <random>
 #include <vector>
 
 using namespace omtparam;
@@ -68,12 +70,56 @@ Eigen::SparseMatrix<double> GridMatrix(int k, int block, double shift)
   return A;
 }
 
-/// Solves A x = A x0 with the ordering; returns x (and the factor's fill).
+/// Lower triangle of a random sparse symmetric positive definite matrix:
+/// each unknown coupled to its successor and to three random others, with
+/// weights in [-1, 1], and a diagonal just above the sum of their magnitudes
+/// (an irregular pattern, unlike a mesh's).
+Eigen::SparseMatrix<double> RandomMatrix(int n, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_int_distribution<int> other(0, n - 1);
+  std::uniform_real_distribution<double> weight(-1.0, 1.0);
+  std::vector<Eigen::Triplet<double>> t;
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Constant(n, 1e-2);
+  auto couple = [&](int a, int b)
+  {
+    if (a == b)
+    {
+      return;
+    }
+    const double w = weight(random);
+    t.emplace_back(std::max(a, b), std::min(a, b), w);
+    diagonal(a) += std::abs(w);
+    diagonal(b) += std::abs(w);
+  };
+  for (int i = 0; i < n; ++i)
+  {
+    if (i + 1 < n)
+    {
+      couple(i, i + 1);
+    }
+    for (int e = 0; e < 3; ++e)
+    {
+      couple(i, other(random));
+    }
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    t.emplace_back(i, i, diagonal(i));
+  }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(t.begin(), t.end()); // repeated pairs are summed
+  return A;
+}
+
+/// Solves A x = A x0 with the ordering and factorization; returns x (and the factor's fill).
 Eigen::VectorXd SolveWith(const Eigen::SparseMatrix<double>& lower, SparseOrdering ordering,
-  const Eigen::VectorXd& x0, Eigen::Index* fill)
+  const Eigen::VectorXd& x0, Eigen::Index* fill,
+  SparseFactorization factorization = SparseFactorization::Automatic)
 {
   SparseCholeskySolver solver;
   solver.SetOrdering(ordering);
+  solver.SetFactorization(factorization);
   EXPECT_TRUE(solver.Factorize(lower).Ok());
   *fill = solver.FactorNonZeros();
   const Eigen::SparseMatrix<double> full(lower.selfadjointView<Eigen::Lower>());
@@ -166,9 +212,115 @@ TEST(SparseCholeskySolver, SmallSystemsKeepMinimumDegree)
 {
   const Eigen::SparseMatrix<double> A = GridMatrix(30, 2, 1e-3); // 900 nodes, 1800 unknowns
   const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(A.rows(), 0.0, 1.0);
-  Eigen::Index fillAMD = 0, fillNested = 0;
-  const Eigen::VectorXd xAMD = SolveWith(A, SparseOrdering::MinimumDegree, x0, &fillAMD);
-  const Eigen::VectorXd xNested = SolveWith(A, SparseOrdering::NestedDissection, x0, &fillNested);
-  EXPECT_EQ(fillNested, fillAMD);
-  EXPECT_EQ((xAMD - xNested).cwiseAbs().maxCoeff(), 0.0);
+  for (SparseFactorization factorization :
+    { SparseFactorization::Simplicial, SparseFactorization::Supernodal })
+  {
+    Eigen::Index fillAMD = 0, fillNested = 0;
+    const Eigen::VectorXd xAMD =
+      SolveWith(A, SparseOrdering::MinimumDegree, x0, &fillAMD, factorization);
+    const Eigen::VectorXd xNested =
+      SolveWith(A, SparseOrdering::NestedDissection, x0, &fillNested, factorization);
+    EXPECT_EQ(fillNested, fillAMD);
+    EXPECT_EQ((xAMD - xNested).cwiseAbs().maxCoeff(), 0.0);
+  }
+}
+
+// The supernodal factorization solves what the simplicial one solves, to
+// rounding: mesh-like grids (scalar and in 2 by 2 blocks) and irregular random
+// patterns, with pinned unknowns and several right-hand sides, through
+// refactorizations with new values on the same pattern.
+TEST(SparseCholeskySolver, SupernodalMatchesSimplicial)
+{
+  std::vector<Eigen::SparseMatrix<double>> matrices = { GridMatrix(40, 1, 1e-3),
+    GridMatrix(60, 2, 1e-2), RandomMatrix(3000, 7), RandomMatrix(500, 11) };
+  for (std::size_t which = 0; which < matrices.size(); ++which)
+  {
+    const Eigen::SparseMatrix<double>& A = matrices[which];
+    const Eigen::Index n = A.rows();
+    const Eigen::SparseMatrix<double> full(A.selfadjointView<Eigen::Lower>());
+    Eigen::MatrixXd X0(n, 3);
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      X0(i, 0) = std::sin(0.37 * static_cast<double>(i));
+      X0(i, 1) = std::cos(0.11 * static_cast<double>(i));
+      X0(i, 2) = 1.0;
+    }
+    for (SparseOrdering ordering :
+      { SparseOrdering::MinimumDegree, SparseOrdering::NestedDissection })
+    {
+      SparseCholeskySolver simplicial, supernodal;
+      simplicial.SetFactorization(SparseFactorization::Simplicial);
+      supernodal.SetFactorization(SparseFactorization::Supernodal);
+      for (SparseCholeskySolver* solver : { &simplicial, &supernodal })
+      {
+        solver->SetOrdering(ordering);
+        solver->SetPinned({ 0, static_cast<int>(n / 2) });
+      }
+      for (double scale : { 1.0, 3.0 })
+      {
+        const Eigen::SparseMatrix<double> scaled = scale * A;
+        ASSERT_TRUE(simplicial.Factorize(scaled).Ok());
+        ASSERT_TRUE(supernodal.Factorize(scaled).Ok()) << "matrix " << which;
+        EXPECT_FALSE(simplicial.IsSupernodal());
+        EXPECT_TRUE(supernodal.IsSupernodal());
+        // The right-hand side of X0 with the pinned rows zero (as Solve returns them).
+        Eigen::MatrixXd X = X0;
+        X.row(0).setZero();
+        X.row(n / 2).setZero();
+        const Eigen::MatrixXd B = scale * (full * X);
+        const Eigen::MatrixXd a = simplicial.Solve(B), b = supernodal.Solve(B);
+        // Pinned rows and columns are removed: compare away from them.
+        Eigen::MatrixXd difference = a - b;
+        EXPECT_LT(difference.cwiseAbs().maxCoeff(), 1e-9 * X.cwiseAbs().maxCoeff())
+          << "matrix " << which << " scale " << scale;
+        EXPECT_LT((b - X).cwiseAbs().maxCoeff(), 1e-8) << "matrix " << which;
+        EXPECT_NEAR(
+          supernodal.MinimumPivot(), simplicial.MinimumPivot(), 1e-9 * simplicial.MinimumPivot());
+      }
+      EXPECT_EQ(supernodal.NumberOfAnalyses(), 1);
+      // Relaxed supernodes store some explicit zeros, never fewer entries.
+      EXPECT_GE(supernodal.FactorNonZeros(), simplicial.FactorNonZeros());
+    }
+  }
+}
+
+// Automatic: nested-dissection patterns and large ones are supernodal, small
+// minimum-degree ones simplicial.
+TEST(SparseCholeskySolver, AutomaticChoosesByOrderingAndSize)
+{
+  const Eigen::SparseMatrix<double> small = GridMatrix(40, 1, 1e-3);  // 1,600 unknowns
+  const Eigen::SparseMatrix<double> large = GridMatrix(180, 1, 1e-3); // 32,400 unknowns
+  SparseCholeskySolver solver;
+  EXPECT_FALSE(solver.IsSupernodal());
+  ASSERT_TRUE(solver.Factorize(small).Ok());
+  EXPECT_FALSE(solver.IsSupernodal());
+  ASSERT_TRUE(solver.Factorize(large).Ok());
+  EXPECT_TRUE(solver.IsSupernodal());
+  solver.SetOrdering(SparseOrdering::NestedDissection);
+  ASSERT_TRUE(solver.Factorize(small).Ok());
+  EXPECT_TRUE(solver.IsSupernodal());
+}
+
+// A matrix that is not positive definite, or singular, is refused by both
+// factorizations (the callers then damp or shift and try again).
+TEST(SparseCholeskySolver, SupernodalRefusesIndefiniteMatrices)
+{
+  for (SparseFactorization factorization :
+    { SparseFactorization::Simplicial, SparseFactorization::Supernodal })
+  {
+    // A grid Laplacian shifted down by more than its smallest eigenvalue.
+    Eigen::SparseMatrix<double> A = GridMatrix(30, 1, -0.05);
+    SparseCholeskySolver solver;
+    solver.SetFactorization(factorization);
+    const Status status = solver.Factorize(A);
+    EXPECT_FALSE(status.Ok());
+    EXPECT_EQ(status.Code, StatusCode::NumericalFailure);
+    // The same pattern with a positive shift: the analysis is reused, the factorization succeeds.
+    EXPECT_TRUE(solver.Factorize(GridMatrix(30, 1, 0.05)).Ok());
+    EXPECT_EQ(solver.NumberOfAnalyses(), 1);
+    // The unshifted Laplacian is singular (constants in its kernel).
+    SparseCholeskySolver singular;
+    singular.SetFactorization(factorization);
+    EXPECT_FALSE(singular.Factorize(GridMatrix(30, 1, 0.0)).Ok());
+  }
 }

@@ -1,0 +1,520 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "SupernodalCholesky.h"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace omtparam
+{
+
+namespace
+{
+
+/// Lower pattern of P A P^T by columns, strictly below the diagonal, and its
+/// transpose (the strictly upper pattern by columns, i.e. the rows of the
+/// lower triangle): what the elimination tree and the column counts read.
+///   lower  n by n lower triangle, position  n (unknown -> position)
+///   upperStart, upper  output: column k holds the rows i < k with (k, i) != 0
+void PermutedUpperPattern(const Eigen::SparseMatrix<double>& lower,
+  const std::vector<int>& position, std::vector<int>& upperStart, std::vector<int>& upper)
+{
+  const int n = static_cast<int>(lower.rows());
+  upperStart.assign(static_cast<std::size_t>(n) + 1, 0);
+  const int* outer = lower.outerIndexPtr();
+  const int* inner = lower.innerIndexPtr();
+  for (int j = 0; j < n; ++j)
+  {
+    for (int p = outer[j]; p < outer[j + 1]; ++p)
+    {
+      const int a = position[static_cast<std::size_t>(inner[p])];
+      const int b = position[static_cast<std::size_t>(j)];
+      if (a != b)
+      {
+        ++upperStart[static_cast<std::size_t>(std::max(a, b)) + 1];
+      }
+    }
+  }
+  for (int k = 0; k < n; ++k)
+  {
+    upperStart[static_cast<std::size_t>(k) + 1] += upperStart[static_cast<std::size_t>(k)];
+  }
+  upper.resize(static_cast<std::size_t>(upperStart[static_cast<std::size_t>(n)]));
+  std::vector<int> next(upperStart.begin(), upperStart.end() - 1);
+  for (int j = 0; j < n; ++j)
+  {
+    for (int p = outer[j]; p < outer[j + 1]; ++p)
+    {
+      const int a = position[static_cast<std::size_t>(inner[p])];
+      const int b = position[static_cast<std::size_t>(j)];
+      if (a != b)
+      {
+        upper[static_cast<std::size_t>(next[static_cast<std::size_t>(std::max(a, b))]++)] =
+          std::min(a, b);
+      }
+    }
+  }
+}
+
+/// Elimination tree (Liu's algorithm with path compression).
+///   returns n parents (-1 at a root)
+std::vector<int> EliminationTree(
+  int n, const std::vector<int>& upperStart, const std::vector<int>& upper)
+{
+  std::vector<int> parent(static_cast<std::size_t>(n), -1);
+  std::vector<int> ancestor(static_cast<std::size_t>(n), -1);
+  for (int k = 0; k < n; ++k)
+  {
+    for (int p = upperStart[static_cast<std::size_t>(k)];
+         p < upperStart[static_cast<std::size_t>(k) + 1]; ++p)
+    {
+      for (int i = upper[static_cast<std::size_t>(p)]; i != -1 && i < k;)
+      {
+        const int next = ancestor[static_cast<std::size_t>(i)];
+        ancestor[static_cast<std::size_t>(i)] = k;
+        if (next == -1)
+        {
+          parent[static_cast<std::size_t>(i)] = k;
+        }
+        i = next;
+      }
+    }
+  }
+  return parent;
+}
+
+/// Postorder of a forest, children in increasing order.
+///   returns n: postorder[k] is the k-th node visited
+std::vector<int> Postorder(const std::vector<int>& parent)
+{
+  const int n = static_cast<int>(parent.size());
+  std::vector<int> head(static_cast<std::size_t>(n), -1), next(static_cast<std::size_t>(n), -1);
+  for (int j = n - 1; j >= 0; --j) // pushed in reverse, so the lists run in increasing order
+  {
+    const int p = parent[static_cast<std::size_t>(j)];
+    if (p != -1)
+    {
+      next[static_cast<std::size_t>(j)] = head[static_cast<std::size_t>(p)];
+      head[static_cast<std::size_t>(p)] = j;
+    }
+  }
+  std::vector<int> postorder;
+  postorder.reserve(static_cast<std::size_t>(n));
+  std::vector<int> stack;
+  for (int root = 0; root < n; ++root)
+  {
+    if (parent[static_cast<std::size_t>(root)] != -1)
+    {
+      continue;
+    }
+    stack.push_back(root);
+    while (!stack.empty())
+    {
+      const int top = stack.back();
+      const int child = head[static_cast<std::size_t>(top)];
+      if (child == -1)
+      {
+        stack.pop_back();
+        postorder.push_back(top);
+      }
+      else
+      {
+        head[static_cast<std::size_t>(top)] = next[static_cast<std::size_t>(child)];
+        stack.push_back(child);
+      }
+    }
+  }
+  return postorder;
+}
+
+/// Relaxed amalgamation (CHOLMOD's defaults): a supernode of `columns`
+/// columns with `zeros` explicit zeros among `entries` is kept merged if it
+/// is small or the zeros are few. Merged panels trade a little arithmetic on
+/// zeros for larger dense blocks and fewer updates.
+bool KeepMerged(Eigen::Index columns, double zeros, double entries)
+{
+  const double fraction = zeros / entries;
+  return columns <= 4 || (columns <= 16 && fraction < 0.8) || (columns <= 48 && fraction < 0.1) ||
+    fraction < 0.05;
+}
+
+} // namespace
+
+void SupernodalCholesky::Analyze(
+  const Eigen::SparseMatrix<double>& lower, const std::vector<int>& order)
+{
+  const int n = static_cast<int>(lower.rows());
+  this->Size = n;
+  this->Order = order;
+  this->Position.assign(static_cast<std::size_t>(n), 0);
+  for (int k = 0; k < n; ++k)
+  {
+    this->Position[static_cast<std::size_t>(this->Order[static_cast<std::size_t>(k)])] = k;
+  }
+  std::vector<int> upperStart, upper;
+  PermutedUpperPattern(lower, this->Position, upperStart, upper);
+  std::vector<int> parent = EliminationTree(n, upperStart, upper);
+  // Renumber by a postorder of the tree (the same fill): every subtree is
+  // then a contiguous range of columns, which the supernodes need.
+  const std::vector<int> postorder = Postorder(parent);
+  bool renumber = false;
+  for (int k = 0; k < n && !renumber; ++k)
+  {
+    renumber = postorder[static_cast<std::size_t>(k)] != k;
+  }
+  if (renumber)
+  {
+    std::vector<int> order2(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k)
+    {
+      order2[static_cast<std::size_t>(k)] =
+        this->Order[static_cast<std::size_t>(postorder[static_cast<std::size_t>(k)])];
+    }
+    this->Order.swap(order2);
+    for (int k = 0; k < n; ++k)
+    {
+      this->Position[static_cast<std::size_t>(this->Order[static_cast<std::size_t>(k)])] = k;
+    }
+    PermutedUpperPattern(lower, this->Position, upperStart, upper);
+    parent = EliminationTree(n, upperStart, upper);
+  }
+  // Column counts of L (diagonal included) from the row subtrees: row k of L
+  // holds the nodes on the tree paths from the entries of row k of A up to k.
+  std::vector<int> counts(static_cast<std::size_t>(n), 1);
+  {
+    std::vector<int> mark(static_cast<std::size_t>(n), -1);
+    for (int k = 0; k < n; ++k)
+    {
+      mark[static_cast<std::size_t>(k)] = k;
+      for (int p = upperStart[static_cast<std::size_t>(k)];
+           p < upperStart[static_cast<std::size_t>(k) + 1]; ++p)
+      {
+        for (int i = upper[static_cast<std::size_t>(p)]; mark[static_cast<std::size_t>(i)] != k;
+             i = parent[static_cast<std::size_t>(i)])
+        {
+          mark[static_cast<std::size_t>(i)] = k;
+          ++counts[static_cast<std::size_t>(i)];
+        }
+      }
+    }
+  }
+  // Supernodes: column j joins the one of j - 1 when j is j - 1's parent and
+  // the relaxed rule accepts the zeros (none: a fundamental supernode). Along such a chain the
+  // structure of a column below the chain is that of the chain's last column, so a panel of columns
+  // f..j has (j - f + 1) + counts[j] - 1 rows.
+  this->FirstColumn.clear();
+  this->SupernodeOf.assign(static_cast<std::size_t>(n), 0);
+  double countSum = 0.0; // sum of counts over the current supernode
+  for (int j = 0; j < n; ++j)
+  {
+    bool join = false;
+    if (j > 0 && parent[static_cast<std::size_t>(j) - 1] == j)
+    {
+      const int f = this->FirstColumn.back();
+      const double columns = j - f + 1;
+      const double cj = counts[static_cast<std::size_t>(j)];
+      // Entries of the trapezoid: column i of f..j holds (j - i) + cj rows.
+      const double entries = columns * cj + columns * (columns - 1.0) / 2.0;
+      const double zeros = entries - (countSum + cj);
+      join = KeepMerged(static_cast<Eigen::Index>(columns), zeros, entries);
+    }
+    if (!join)
+    {
+      this->FirstColumn.push_back(j);
+      countSum = 0.0;
+    }
+    countSum += counts[static_cast<std::size_t>(j)];
+    this->SupernodeOf[static_cast<std::size_t>(j)] = static_cast<int>(this->FirstColumn.size()) - 1;
+  }
+  const int supernodes = static_cast<int>(this->FirstColumn.size());
+  this->FirstColumn.push_back(n);
+  // Row structures, in supernode order (children come first in a postorder):
+  // the supernode's columns, then the rows below them of its columns in A and
+  // of its children's structures.
+  std::vector<int> childHead(static_cast<std::size_t>(supernodes), -1),
+    childNext(static_cast<std::size_t>(supernodes), -1);
+  for (int s = supernodes - 1; s >= 0; --s)
+  {
+    const int last = this->FirstColumn[static_cast<std::size_t>(s) + 1] - 1;
+    const int p = parent[static_cast<std::size_t>(last)];
+    if (p != -1)
+    {
+      const int t = this->SupernodeOf[static_cast<std::size_t>(p)];
+      childNext[static_cast<std::size_t>(s)] = childHead[static_cast<std::size_t>(t)];
+      childHead[static_cast<std::size_t>(t)] = s;
+    }
+  }
+  // The strictly lower pattern of P A P^T by columns (from the upper one by rows).
+  std::vector<int> lowerStart(static_cast<std::size_t>(n) + 1, 0);
+  for (int p : upper)
+  {
+    ++lowerStart[static_cast<std::size_t>(p) + 1];
+  }
+  for (int k = 0; k < n; ++k)
+  {
+    lowerStart[static_cast<std::size_t>(k) + 1] += lowerStart[static_cast<std::size_t>(k)];
+  }
+  std::vector<int> lowerRows(upper.size());
+  {
+    std::vector<int> next(lowerStart.begin(), lowerStart.end() - 1);
+    for (int k = 0; k < n; ++k)
+    {
+      for (int p = upperStart[static_cast<std::size_t>(k)];
+           p < upperStart[static_cast<std::size_t>(k) + 1]; ++p)
+      {
+        lowerRows[static_cast<std::size_t>(next[static_cast<std::size_t>(upper[p])]++)] = k;
+      }
+    }
+  }
+  // Supernode s has its k columns and the counts[l] - 1 rows below its last
+  // column l (the structure of L's column l).
+  this->RowStart.assign(static_cast<std::size_t>(supernodes) + 1, 0);
+  this->ValueStart.assign(static_cast<std::size_t>(supernodes) + 1, 0);
+  for (int s = 0; s < supernodes; ++s)
+  {
+    const int f = this->FirstColumn[static_cast<std::size_t>(s)];
+    const int l = this->FirstColumn[static_cast<std::size_t>(s) + 1] - 1;
+    const int rows = l - f + counts[static_cast<std::size_t>(l)];
+    this->RowStart[static_cast<std::size_t>(s) + 1] =
+      this->RowStart[static_cast<std::size_t>(s)] + rows;
+    this->ValueStart[static_cast<std::size_t>(s) + 1] =
+      this->ValueStart[static_cast<std::size_t>(s)] + static_cast<Eigen::Index>(rows) * (l - f + 1);
+  }
+  this->Rows.resize(static_cast<std::size_t>(this->RowStart.back()));
+  std::vector<int> mark(static_cast<std::size_t>(n), -1);
+  for (int s = 0; s < supernodes; ++s)
+  {
+    const int f = this->FirstColumn[static_cast<std::size_t>(s)];
+    const int l = this->FirstColumn[static_cast<std::size_t>(s) + 1] - 1;
+    int* rows = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s)];
+    int filled = 0;
+    for (int j = f; j <= l; ++j)
+    {
+      rows[filled++] = j;
+    }
+    auto add = [&](int row)
+    {
+      if (row > l && mark[static_cast<std::size_t>(row)] != s)
+      {
+        mark[static_cast<std::size_t>(row)] = s;
+        rows[filled++] = row;
+      }
+    };
+    for (int j = f; j <= l; ++j)
+    {
+      for (int p = lowerStart[static_cast<std::size_t>(j)];
+           p < lowerStart[static_cast<std::size_t>(j) + 1]; ++p)
+      {
+        add(lowerRows[static_cast<std::size_t>(p)]);
+      }
+    }
+    for (int c = childHead[static_cast<std::size_t>(s)]; c != -1;
+         c = childNext[static_cast<std::size_t>(c)])
+    {
+      for (int p = this->RowStart[static_cast<std::size_t>(c)];
+           p < this->RowStart[static_cast<std::size_t>(c) + 1]; ++p)
+      {
+        add(this->Rows[static_cast<std::size_t>(p)]);
+      }
+    }
+    std::sort(rows + (l - f + 1), rows + filled);
+  }
+  // Where each stored entry of A goes: the panel of its (permuted) column's
+  // supernode, at its row's place in the supernode's structure.
+  this->Destination.assign(static_cast<std::size_t>(lower.nonZeros()), 0);
+  const int* outer = lower.outerIndexPtr();
+  const int* inner = lower.innerIndexPtr();
+  for (int j = 0; j < n; ++j)
+  {
+    for (int q = outer[j]; q < outer[j + 1]; ++q)
+    {
+      const int a = this->Position[static_cast<std::size_t>(inner[q])];
+      const int b = this->Position[static_cast<std::size_t>(j)];
+      const int row = std::max(a, b), column = std::min(a, b);
+      const int s = this->SupernodeOf[static_cast<std::size_t>(column)];
+      const int f = this->FirstColumn[static_cast<std::size_t>(s)];
+      const int* first = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s)];
+      const int* last = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s) + 1];
+      const Eigen::Index place = std::lower_bound(first, last, row) - first;
+      this->Destination[static_cast<std::size_t>(q)] =
+        this->ValueStart[static_cast<std::size_t>(s)] + (column - f) * (last - first) + place;
+    }
+  }
+  this->Values.assign(static_cast<std::size_t>(this->ValueStart.back()), 0.0);
+  this->RelativeRow.assign(static_cast<std::size_t>(n), 0);
+  this->SmallestPivot = 0.0;
+}
+
+bool SupernodalCholesky::Factorize(const Eigen::SparseMatrix<double>& lower)
+{
+  using Panel = Eigen::Map<Eigen::MatrixXd>;
+  std::fill(this->Values.begin(), this->Values.end(), 0.0);
+  const double* a = lower.valuePtr();
+  for (std::size_t p = 0; p < this->Destination.size(); ++p)
+  {
+    this->Values[static_cast<std::size_t>(this->Destination[p])] += a[p];
+  }
+  const int supernodes = this->NumberOfSupernodes();
+  // Left-looking: supernode d, once factorized, is linked to the supernode of
+  // its first row not yet used for an update (at NextRow[d]); when that one
+  // is factorized it applies d's update and passes d on to its next row's.
+  std::vector<int> head(static_cast<std::size_t>(supernodes), -1),
+    link(static_cast<std::size_t>(supernodes), -1),
+    nextRow(static_cast<std::size_t>(supernodes), 0);
+  this->SmallestPivot = std::numeric_limits<double>::infinity();
+  for (int s = 0; s < supernodes; ++s)
+  {
+    const int f = this->FirstColumn[static_cast<std::size_t>(s)];
+    const Eigen::Index k = this->FirstColumn[static_cast<std::size_t>(s) + 1] - f;
+    const int* rows = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s)];
+    const Eigen::Index nr =
+      this->RowStart[static_cast<std::size_t>(s) + 1] - this->RowStart[static_cast<std::size_t>(s)];
+    Panel panel(this->Values.data() + this->ValueStart[static_cast<std::size_t>(s)], nr, k);
+    for (Eigen::Index t = 0; t < nr; ++t)
+    {
+      this->RelativeRow[static_cast<std::size_t>(rows[t])] = static_cast<int>(t);
+    }
+    const int l = f + static_cast<int>(k) - 1;
+    for (int d = head[static_cast<std::size_t>(s)]; d != -1;)
+    {
+      const int following = link[static_cast<std::size_t>(d)];
+      const int* dRows = this->Rows.data() + this->RowStart[static_cast<std::size_t>(d)];
+      const Eigen::Index dnr = this->RowStart[static_cast<std::size_t>(d) + 1] -
+        this->RowStart[static_cast<std::size_t>(d)];
+      const Eigen::Index dk = this->FirstColumn[static_cast<std::size_t>(d) + 1] -
+        this->FirstColumn[static_cast<std::size_t>(d)];
+      const Eigen::Index p1 = nextRow[static_cast<std::size_t>(d)];
+      Eigen::Index p2 = p1;
+      while (p2 < dnr && dRows[p2] <= l)
+      {
+        ++p2;
+      }
+      const Eigen::Index columns = p2 - p1, updated = dnr - p1;
+      const Panel dPanel(
+        this->Values.data() + this->ValueStart[static_cast<std::size_t>(d)], dnr, dk);
+      if (this->Update.size() < static_cast<std::size_t>(updated * columns))
+      {
+        this->Update.resize(static_cast<std::size_t>(updated * columns));
+      }
+      Panel update(this->Update.data(), updated, columns);
+      update.noalias() =
+        dPanel.middleRows(p1, updated) * dPanel.middleRows(p1, columns).transpose();
+      for (Eigen::Index c = 0; c < columns; ++c)
+      {
+        const Eigen::Index column = dRows[p1 + c] - f;
+        double* target = panel.col(column).data();
+        const double* source = update.col(c).data();
+        for (Eigen::Index r = c; r < updated; ++r)
+        {
+          target[this->RelativeRow[static_cast<std::size_t>(dRows[p1 + r])]] -= source[r];
+        }
+      }
+      nextRow[static_cast<std::size_t>(d)] = static_cast<int>(p2);
+      if (p2 < dnr)
+      {
+        const int t = this->SupernodeOf[static_cast<std::size_t>(dRows[p2])];
+        link[static_cast<std::size_t>(d)] = head[static_cast<std::size_t>(t)];
+        head[static_cast<std::size_t>(t)] = d;
+      }
+      d = following;
+    }
+    Eigen::Ref<Eigen::MatrixXd> diagonal = panel.topRows(k);
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(diagonal);
+    if (llt.info() != Eigen::Success)
+    {
+      this->SmallestPivot = 0.0;
+      return false;
+    }
+    this->SmallestPivot = std::min(this->SmallestPivot, diagonal.diagonal().cwiseAbs2().minCoeff());
+    if (nr > k)
+    {
+      diagonal.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(
+        panel.bottomRows(nr - k));
+      nextRow[static_cast<std::size_t>(s)] = static_cast<int>(k);
+      const int t = this->SupernodeOf[static_cast<std::size_t>(rows[k])];
+      link[static_cast<std::size_t>(s)] = head[static_cast<std::size_t>(t)];
+      head[static_cast<std::size_t>(t)] = s;
+    }
+  }
+  if (supernodes == 0)
+  {
+    this->SmallestPivot = 1.0;
+  }
+  return true;
+}
+
+void SupernodalCholesky::Solve(Eigen::MatrixXd& B) const
+{
+  // Column by column of B, in plain loops over the panels' columns: the
+  // blocks are too small for dense kernels to pay for their set-up.
+  const int supernodes = this->NumberOfSupernodes();
+  Eigen::VectorXd x(this->Size);
+  for (Eigen::Index column = 0; column < B.cols(); ++column)
+  {
+    for (int k = 0; k < this->Size; ++k)
+    {
+      x(k) = B(this->Order[static_cast<std::size_t>(k)], column);
+    }
+    // L y = P b.
+    for (int s = 0; s < supernodes; ++s)
+    {
+      const int f = this->FirstColumn[static_cast<std::size_t>(s)];
+      const int k = this->FirstColumn[static_cast<std::size_t>(s) + 1] - f;
+      const int* rows = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s)];
+      const int nr = this->RowStart[static_cast<std::size_t>(s) + 1] -
+        this->RowStart[static_cast<std::size_t>(s)];
+      const double* panel = this->Values.data() + this->ValueStart[static_cast<std::size_t>(s)];
+      for (int j = 0; j < k; ++j, panel += nr)
+      {
+        const double value = x(f + j) / panel[j];
+        x(f + j) = value;
+        for (int i = j + 1; i < nr; ++i)
+        {
+          x(rows[i]) -= panel[i] * value;
+        }
+      }
+    }
+    // L^T z = y.
+    for (int s = supernodes - 1; s >= 0; --s)
+    {
+      const int f = this->FirstColumn[static_cast<std::size_t>(s)];
+      const int k = this->FirstColumn[static_cast<std::size_t>(s) + 1] - f;
+      const int* rows = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s)];
+      const int nr = this->RowStart[static_cast<std::size_t>(s) + 1] -
+        this->RowStart[static_cast<std::size_t>(s)];
+      const double* panel = this->Values.data() + this->ValueStart[static_cast<std::size_t>(s)];
+      for (int j = k - 1; j >= 0; --j)
+      {
+        const double* l = panel + static_cast<std::ptrdiff_t>(j) * nr;
+        double value = x(f + j);
+        for (int i = j + 1; i < nr; ++i)
+        {
+          value -= l[i] * x(rows[i]);
+        }
+        x(f + j) = value / l[j];
+      }
+    }
+    for (int k = 0; k < this->Size; ++k)
+    {
+      B(this->Order[static_cast<std::size_t>(k)], column) = x(k);
+    }
+  }
+}
+
+Eigen::Index SupernodalCholesky::FactorNonZeros() const
+{
+  Eigen::Index entries = 0;
+  for (int s = 0; s < this->NumberOfSupernodes(); ++s)
+  {
+    const Eigen::Index k = this->FirstColumn[static_cast<std::size_t>(s) + 1] -
+      this->FirstColumn[static_cast<std::size_t>(s)];
+    const Eigen::Index nr =
+      this->RowStart[static_cast<std::size_t>(s) + 1] - this->RowStart[static_cast<std::size_t>(s)];
+    entries += nr * k - k * (k - 1) / 2;
+  }
+  return entries;
+}
+
+} // namespace omtparam
