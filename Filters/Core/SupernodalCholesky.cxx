@@ -129,17 +129,6 @@ std::vector<int> Postorder(const std::vector<int>& parent)
   return postorder;
 }
 
-/// Relaxed amalgamation (CHOLMOD's defaults): a supernode of `columns`
-/// columns with `zeros` explicit zeros among `entries` is kept merged if it
-/// is small or the zeros are few. Merged panels trade a little arithmetic on
-/// zeros for larger dense blocks and fewer updates.
-bool KeepMerged(Eigen::Index columns, double zeros, double entries)
-{
-  const double fraction = zeros / entries;
-  return columns <= 4 || (columns <= 16 && fraction < 0.8) || (columns <= 48 && fraction < 0.1) ||
-    fraction < 0.05;
-}
-
 } // namespace
 
 void SupernodalCholesky::Analyze(
@@ -201,31 +190,21 @@ void SupernodalCholesky::Analyze(
     }
   }
   // Supernodes: column j joins the one of j - 1 when j is j - 1's parent and
-  // the relaxed rule accepts the zeros (none: a fundamental supernode). Along such a chain the
-  // structure of a column below the chain is that of the chain's last column, so a panel of columns
-  // f..j has (j - f + 1) + counts[j] - 1 rows.
+  // L's column j - 1 has the structure of column j plus j itself, so the panel
+  // holds no explicit zeros. (Relaxed supernodes, merged across small
+  // differences in structure as CHOLMOD does, were measured slower on
+  // triangulated grids: 15 % more entries, the numeric factorization 3-7 %
+  // and the solves 20-30 % slower.)
   this->FirstColumn.clear();
   this->SupernodeOf.assign(static_cast<std::size_t>(n), 0);
-  double countSum = 0.0; // sum of counts over the current supernode
   for (int j = 0; j < n; ++j)
   {
-    bool join = false;
-    if (j > 0 && parent[static_cast<std::size_t>(j) - 1] == j)
-    {
-      const int f = this->FirstColumn.back();
-      const double columns = j - f + 1;
-      const double cj = counts[static_cast<std::size_t>(j)];
-      // Entries of the trapezoid: column i of f..j holds (j - i) + cj rows.
-      const double entries = columns * cj + columns * (columns - 1.0) / 2.0;
-      const double zeros = entries - (countSum + cj);
-      join = KeepMerged(static_cast<Eigen::Index>(columns), zeros, entries);
-    }
+    const bool join = j > 0 && parent[static_cast<std::size_t>(j) - 1] == j &&
+      counts[static_cast<std::size_t>(j) - 1] == counts[static_cast<std::size_t>(j)] + 1;
     if (!join)
     {
       this->FirstColumn.push_back(j);
-      countSum = 0.0;
     }
-    countSum += counts[static_cast<std::size_t>(j)];
     this->SupernodeOf[static_cast<std::size_t>(j)] = static_cast<int>(this->FirstColumn.size()) - 1;
   }
   const int supernodes = static_cast<int>(this->FirstColumn.size());
@@ -322,24 +301,48 @@ void SupernodalCholesky::Analyze(
     std::sort(rows + (l - f + 1), rows + filled);
   }
   // Where each stored entry of A goes: the panel of its (permuted) column's
-  // supernode, at its row's place in the supernode's structure.
-  this->Destination.assign(static_cast<std::size_t>(lower.nonZeros()), 0);
+  // supernode, at its row's place in the supernode's structure; listed by
+  // supernode, so that a panel is assembled, updated and factorized while it
+  // is in cache.
   const int* outer = lower.outerIndexPtr();
   const int* inner = lower.innerIndexPtr();
+  this->EntryStart.assign(static_cast<std::size_t>(supernodes) + 1, 0);
   for (int j = 0; j < n; ++j)
   {
     for (int q = outer[j]; q < outer[j + 1]; ++q)
     {
-      const int a = this->Position[static_cast<std::size_t>(inner[q])];
-      const int b = this->Position[static_cast<std::size_t>(j)];
-      const int row = std::max(a, b), column = std::min(a, b);
-      const int s = this->SupernodeOf[static_cast<std::size_t>(column)];
-      const int f = this->FirstColumn[static_cast<std::size_t>(s)];
-      const int* first = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s)];
-      const int* last = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s) + 1];
-      const Eigen::Index place = std::lower_bound(first, last, row) - first;
-      this->Destination[static_cast<std::size_t>(q)] =
-        this->ValueStart[static_cast<std::size_t>(s)] + (column - f) * (last - first) + place;
+      const int column = std::min(this->Position[static_cast<std::size_t>(inner[q])],
+        this->Position[static_cast<std::size_t>(j)]);
+      ++this->EntryStart[static_cast<std::size_t>(
+                           this->SupernodeOf[static_cast<std::size_t>(column)]) +
+        1];
+    }
+  }
+  for (int s = 0; s < supernodes; ++s)
+  {
+    this->EntryStart[static_cast<std::size_t>(s) + 1] +=
+      this->EntryStart[static_cast<std::size_t>(s)];
+  }
+  this->EntrySource.resize(static_cast<std::size_t>(lower.nonZeros()));
+  this->EntryTarget.resize(static_cast<std::size_t>(lower.nonZeros()));
+  {
+    std::vector<int> next(this->EntryStart.begin(), this->EntryStart.end() - 1);
+    for (int j = 0; j < n; ++j)
+    {
+      for (int q = outer[j]; q < outer[j + 1]; ++q)
+      {
+        const int a = this->Position[static_cast<std::size_t>(inner[q])];
+        const int b = this->Position[static_cast<std::size_t>(j)];
+        const int row = std::max(a, b), column = std::min(a, b);
+        const int s = this->SupernodeOf[static_cast<std::size_t>(column)];
+        const int f = this->FirstColumn[static_cast<std::size_t>(s)];
+        const int* first = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s)];
+        const int* last = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s) + 1];
+        const Eigen::Index place = std::lower_bound(first, last, row) - first;
+        const int e = next[static_cast<std::size_t>(s)]++;
+        this->EntrySource[static_cast<std::size_t>(e)] = q;
+        this->EntryTarget[static_cast<std::size_t>(e)] = (column - f) * (last - first) + place;
+      }
     }
   }
   this->Values.assign(static_cast<std::size_t>(this->ValueStart.back()), 0.0);
@@ -350,12 +353,7 @@ void SupernodalCholesky::Analyze(
 bool SupernodalCholesky::Factorize(const Eigen::SparseMatrix<double>& lower)
 {
   using Panel = Eigen::Map<Eigen::MatrixXd>;
-  std::fill(this->Values.begin(), this->Values.end(), 0.0);
   const double* a = lower.valuePtr();
-  for (std::size_t p = 0; p < this->Destination.size(); ++p)
-  {
-    this->Values[static_cast<std::size_t>(this->Destination[p])] += a[p];
-  }
   const int supernodes = this->NumberOfSupernodes();
   // Left-looking: supernode d, once factorized, is linked to the supernode of
   // its first row not yet used for an update (at NextRow[d]); when that one
@@ -372,6 +370,13 @@ bool SupernodalCholesky::Factorize(const Eigen::SparseMatrix<double>& lower)
     const Eigen::Index nr =
       this->RowStart[static_cast<std::size_t>(s) + 1] - this->RowStart[static_cast<std::size_t>(s)];
     Panel panel(this->Values.data() + this->ValueStart[static_cast<std::size_t>(s)], nr, k);
+    panel.setZero();
+    for (int e = this->EntryStart[static_cast<std::size_t>(s)];
+         e < this->EntryStart[static_cast<std::size_t>(s) + 1]; ++e)
+    {
+      panel.data()[this->EntryTarget[static_cast<std::size_t>(e)]] +=
+        a[this->EntrySource[static_cast<std::size_t>(e)]];
+    }
     for (Eigen::Index t = 0; t < nr; ++t)
     {
       this->RelativeRow[static_cast<std::size_t>(rows[t])] = static_cast<int>(t);

@@ -21,9 +21,8 @@ class SupernodalCholesky
 {
 public:
   /// Symbolic analysis: elimination tree, postorder, column counts,
-  /// supernodes (relaxed: small ones merged with their parent when few
-  /// explicit zeros result), their row structures and where each entry of
-  /// the matrix goes in them.
+  /// supernodes (chains of columns with nested structure), their row
+  /// structures and where each entry of the matrix goes in them.
   ///   lower  n by n, compressed, its lower triangle (row >= column) holding
   ///          the pattern of every later Factorize
   ///   order  n fill-reducing order: order[k] is the unknown eliminated k-th
@@ -39,7 +38,7 @@ public:
   ///   B  n by k, in the original numbering of the unknowns
   void Solve(Eigen::MatrixXd& B) const;
 
-  /// Entries of L stored (the supernodal panels, explicit zeros included).
+  /// Entries of L stored (the supernodal panels, diagonal included).
   Eigen::Index FactorNonZeros() const;
 
   /// Smallest pivot d_j = L(j,j)^2 of the last factorization (<= 0 where it failed).
@@ -62,8 +61,12 @@ private:
   std::vector<Eigen::Index> ValueStart;
   // Supernode of each (permuted) column.
   std::vector<int> SupernodeOf;
-  // Where each stored entry of the analysed matrix goes in Values.
-  std::vector<Eigen::Index> Destination;
+  // The entries of the analysed matrix by supernode: supernode s gets those
+  // in [EntryStart[s], EntryStart[s + 1]), entry e the stored value
+  // EntrySource[e] of the matrix at offset EntryTarget[e] of its panel.
+  std::vector<int> EntryStart;
+  std::vector<int> EntrySource;
+  std::vector<Eigen::Index> EntryTarget;
   std::vector<double> Values;
   // Workspace of Factorize (kept to avoid reallocations).
   std::vector<int> RelativeRow;

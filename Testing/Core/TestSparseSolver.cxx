@@ -278,8 +278,9 @@ TEST(SparseCholeskySolver, SupernodalMatchesSimplicial)
           supernodal.MinimumPivot(), simplicial.MinimumPivot(), 1e-9 * simplicial.MinimumPivot());
       }
       EXPECT_EQ(supernodal.NumberOfAnalyses(), 1);
-      // Relaxed supernodes store some explicit zeros, never fewer entries.
-      EXPECT_GE(supernodal.FactorNonZeros(), simplicial.FactorNonZeros());
+      // The same fill (a postorder of the same ordering), the diagonal stored
+      // as well (Eigen's LDL^T keeps it in D): no explicit zeros.
+      EXPECT_EQ(supernodal.FactorNonZeros(), simplicial.FactorNonZeros() + n - 2);
     }
   }
 }
