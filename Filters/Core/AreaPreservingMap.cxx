@@ -846,6 +846,16 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
 /// faces, signed positive on the side that makes the face counter-clockwise
 /// (the largest value is the Chebyshev centre of the kernel of the 1-ring).
 ///   lines  one row (n_x, n_y, c) per face: distance = n . x - c
+/// The untangling (UntangleInvertedFaces) stops once its moving region has
+/// grown this many rings since the last sweep that removed a face. Without
+/// it, colon_rectosigmoid's untangling, stuck at 104 faces from sweep 10 on,
+/// ran all 100 sweeps, the region growing to the whole mesh (42,929
+/// vertices): 8 of its 17 s end to end. Measured 2026-12-22: 17.3 -> 7.0 s,
+/// the same 104 inverted faces (std of the area ratio 5.727 -> 5.730); 4
+/// rings gave 6.8 s (std 5.732). No other real mesh's untangling stalls (one
+/// sweep each where it runs at all), so their maps are unchanged.
+constexpr int UntangleStalledRings = 8;
+
 double LowestEdgeDistance(const std::vector<Eigen::Vector3d>& lines, const Eigen::Vector2d& x)
 {
   double lowest = std::numeric_limits<double>::infinity();
@@ -989,7 +999,11 @@ int UntangleInvertedFaces(
   const Eigen::MatrixXd original = UV;
   const std::size_t originalCount = faces.size();
   int radius = 0;
-  for (int sweep = 0; sweep < maximumSweeps && !faces.empty(); ++sweep)
+  // The radius at the last sweep that removed a face.
+  int radiusAtProgress = 0;
+  for (int sweep = 0;
+       sweep < maximumSweeps && !faces.empty() && radius - radiusAtProgress < UntangleStalledRings;
+       ++sweep)
   {
     const std::vector<bool> moving = FaceNeighbourhood(F, faces, rings, radius);
     for (int v = 0; v < nv; ++v)
@@ -1000,7 +1014,14 @@ int UntangleInvertedFaces(
       }
     }
     const std::vector<int> remaining = nonPositiveFaces();
-    radius += remaining.size() >= faces.size() ? 1 : 0;
+    if (remaining.size() < faces.size())
+    {
+      radiusAtProgress = radius;
+    }
+    else
+    {
+      ++radius;
+    }
     faces = remaining;
   }
   // Where a kernel is empty a move can turn another face; never end worse.
