@@ -131,9 +131,10 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
 /// are equal, so all triples are tried (valence 20: ~1000 3x3 solves).
 /// Gauss-Seidel sweeps; when a sweep removes nothing, the moving region grows
 /// by one ring, because a cluster of tangled faces may need its neighbours to
-/// make room, and after 8 rings grown without a face removed the sweeps stop. A vertex whose kernel
-/// is not empty ends inside it; vertices stay in the closed unit disk; a result with more
-/// non-positive faces than the input is discarded (UV unchanged).
+/// make room; after 8 rings grown without a face removed the sweeps stop. A
+/// vertex whose kernel is not empty ends inside it; vertices stay in the
+/// closed unit disk; a result with more non-positive faces than the input is
+/// discarded (UV unchanged).
 ///   F  #F by 3 counter-clockwise faces
 ///   fixed  #V flags of vertices that must not move (e.g. the boundary loops)
 ///   maximumSweeps  sweeps at most
