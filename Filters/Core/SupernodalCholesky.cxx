@@ -364,12 +364,11 @@ bool SupernodalCholesky::Factorize(const Eigen::SparseMatrix<double>& lower)
   this->SmallestPivot = std::numeric_limits<double>::infinity();
   for (int s = 0; s < supernodes; ++s)
   {
-    const int f = this->FirstColumn[static_cast<std::size_t>(s)];
-    const Eigen::Index k = this->FirstColumn[static_cast<std::size_t>(s) + 1] - f;
-    const int* rows = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s)];
-    const Eigen::Index nr =
-      this->RowStart[static_cast<std::size_t>(s) + 1] - this->RowStart[static_cast<std::size_t>(s)];
-    Panel panel(this->Values.data() + this->ValueStart[static_cast<std::size_t>(s)], nr, k);
+    const SupernodeView view = this->Supernode(s);
+    const int f = view.First;
+    const Eigen::Index k = view.Columns, nr = view.RowCount;
+    const int* rows = view.Rows;
+    Panel panel(this->Values.data() + view.Offset, nr, k);
     panel.setZero();
     for (int e = this->EntryStart[static_cast<std::size_t>(s)];
          e < this->EntryStart[static_cast<std::size_t>(s) + 1]; ++e)
@@ -385,11 +384,9 @@ bool SupernodalCholesky::Factorize(const Eigen::SparseMatrix<double>& lower)
     for (int d = head[static_cast<std::size_t>(s)]; d != -1;)
     {
       const int following = link[static_cast<std::size_t>(d)];
-      const int* dRows = this->Rows.data() + this->RowStart[static_cast<std::size_t>(d)];
-      const Eigen::Index dnr = this->RowStart[static_cast<std::size_t>(d) + 1] -
-        this->RowStart[static_cast<std::size_t>(d)];
-      const Eigen::Index dk = this->FirstColumn[static_cast<std::size_t>(d) + 1] -
-        this->FirstColumn[static_cast<std::size_t>(d)];
+      const SupernodeView descendant = this->Supernode(d);
+      const int* dRows = descendant.Rows;
+      const Eigen::Index dnr = descendant.RowCount, dk = descendant.Columns;
       const Eigen::Index p1 = nextRow[static_cast<std::size_t>(d)];
       Eigen::Index p2 = p1;
       while (p2 < dnr && dRows[p2] <= l)
@@ -397,8 +394,7 @@ bool SupernodalCholesky::Factorize(const Eigen::SparseMatrix<double>& lower)
         ++p2;
       }
       const Eigen::Index columns = p2 - p1, updated = dnr - p1;
-      const Panel dPanel(
-        this->Values.data() + this->ValueStart[static_cast<std::size_t>(d)], dnr, dk);
+      const Panel dPanel(this->Values.data() + descendant.Offset, dnr, dk);
       if (this->Update.size() < static_cast<std::size_t>(updated * columns))
       {
         this->Update.resize(static_cast<std::size_t>(updated * columns));
@@ -465,12 +461,10 @@ void SupernodalCholesky::Solve(Eigen::MatrixXd& B) const
     // L y = P b.
     for (int s = 0; s < supernodes; ++s)
     {
-      const int f = this->FirstColumn[static_cast<std::size_t>(s)];
-      const int k = this->FirstColumn[static_cast<std::size_t>(s) + 1] - f;
-      const int* rows = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s)];
-      const int nr = this->RowStart[static_cast<std::size_t>(s) + 1] -
-        this->RowStart[static_cast<std::size_t>(s)];
-      const double* panel = this->Values.data() + this->ValueStart[static_cast<std::size_t>(s)];
+      const SupernodeView view = this->Supernode(s);
+      const int f = view.First, k = view.Columns, nr = view.RowCount;
+      const int* rows = view.Rows;
+      const double* panel = this->Values.data() + view.Offset;
       for (int j = 0; j < k; ++j, panel += nr)
       {
         const double value = x(f + j) / panel[j];
@@ -484,12 +478,10 @@ void SupernodalCholesky::Solve(Eigen::MatrixXd& B) const
     // L^T z = y.
     for (int s = supernodes - 1; s >= 0; --s)
     {
-      const int f = this->FirstColumn[static_cast<std::size_t>(s)];
-      const int k = this->FirstColumn[static_cast<std::size_t>(s) + 1] - f;
-      const int* rows = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s)];
-      const int nr = this->RowStart[static_cast<std::size_t>(s) + 1] -
-        this->RowStart[static_cast<std::size_t>(s)];
-      const double* panel = this->Values.data() + this->ValueStart[static_cast<std::size_t>(s)];
+      const SupernodeView view = this->Supernode(s);
+      const int f = view.First, k = view.Columns, nr = view.RowCount;
+      const int* rows = view.Rows;
+      const double* panel = this->Values.data() + view.Offset;
       for (int j = k - 1; j >= 0; --j)
       {
         const double* l = panel + static_cast<std::ptrdiff_t>(j) * nr;
@@ -513,13 +505,19 @@ Eigen::Index SupernodalCholesky::FactorNonZeros() const
   Eigen::Index entries = 0;
   for (int s = 0; s < this->NumberOfSupernodes(); ++s)
   {
-    const Eigen::Index k = this->FirstColumn[static_cast<std::size_t>(s) + 1] -
-      this->FirstColumn[static_cast<std::size_t>(s)];
-    const Eigen::Index nr =
-      this->RowStart[static_cast<std::size_t>(s) + 1] - this->RowStart[static_cast<std::size_t>(s)];
-    entries += nr * k - k * (k - 1) / 2;
+    const SupernodeView view = this->Supernode(s);
+    const Eigen::Index k = view.Columns;
+    entries += view.RowCount * k - k * (k - 1) / 2;
   }
   return entries;
+}
+
+SupernodalCholesky::SupernodeView SupernodalCholesky::Supernode(int s) const
+{
+  const std::size_t i = static_cast<std::size_t>(s);
+  return { this->FirstColumn[i], this->FirstColumn[i + 1] - this->FirstColumn[i],
+    this->RowStart[i + 1] - this->RowStart[i], this->Rows.data() + this->RowStart[i],
+    this->ValueStart[i] };
 }
 
 } // namespace omtparam

@@ -48,6 +48,18 @@ public:
   int NumberOfSupernodes() const { return static_cast<int>(this->FirstColumn.size()) - 1; }
 
 private:
+  /// Supernode s: its first column, its numbers of columns and rows, its
+  /// rows (sorted, its own columns first) and where its panel starts in Values.
+  struct SupernodeView
+  {
+    int First;
+    int Columns;
+    int RowCount;
+    const int* Rows;
+    Eigen::Index Offset;
+  };
+  SupernodeView Supernode(int s) const;
+
   int Size = 0;
   // Position in the elimination order of each unknown, and its inverse.
   std::vector<int> Position;
