@@ -22,10 +22,13 @@ namespace
 
 /// From this many unknowns on, patterns that change between factorizations
 /// (MinimumDegree: the Ricci flow's and the transport's) are factorized
-/// supernodally. Measured on triangulated grids (AMD, analysis and one
-/// numeric factorization): 25,600 unknowns 34 ms supernodal against 32 ms
-/// simplicial, 40,000 39 against 60 ms, 90,000 108 against 210 ms; the
-/// supernodal analysis costs more, its numeric factorization 1.6-2.4x less.
+/// supernodally. On triangulated grids (AMD, analysis and one numeric
+/// factorization) the two break even near 7,000 unknowns and the supernodal
+/// one is 1.5x faster at 28,900 (AlgorithmNotes-OMT.md, "A supernodal
+/// factorization"), but on the real meshes a threshold of 6,000 was mixed
+/// (amoeba_annulus and lion_face_5holes 4-7 % slower end to end, brain and
+/// colon_descending 3-4 % faster): their stage-1 and transport matrices gain
+/// less than the grids'.
 constexpr int SupernodalThreshold = 30000;
 
 /// Fill-reducing ordering for Eigen's simplicial Cholesky (its Ordering

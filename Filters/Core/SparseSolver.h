@@ -44,8 +44,8 @@ enum class SparseFactorization
   /// Supernodal for nested-dissection patterns (factorized many times) and
   /// for patterns of at least 30,000 unknowns, simplicial otherwise (the
   /// default): the supernodal analysis costs more, its numeric factorization
-  /// 1.6-2.9x less (Documentation/AlgorithmNotes-OMT.md, "A supernodal
-  /// factorization").
+  /// 1.5-3x less from 5,000 unknowns on (Documentation/AlgorithmNotes-OMT.md,
+  /// "A supernodal factorization").
   Automatic,
   /// Eigen's simplicial (column by column) LDL^T.
   Simplicial,
