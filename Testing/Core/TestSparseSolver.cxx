@@ -285,6 +285,62 @@ TEST(SparseCholeskySolver, SupernodalMatchesSimplicial)
   }
 }
 
+// Disconnected patterns (an elimination forest: two grids, isolated
+// unknowns, a 1 by 1 system) and dense blocks factorize supernodally as
+// simplicially.
+TEST(SparseCholeskySolver, SupernodalHandlesForestsAndDenseBlocks)
+{
+  const Eigen::SparseMatrix<double> a = GridMatrix(12, 1, 1e-2), b = GridMatrix(7, 2, 1e-1);
+  const int isolated = 5, dense = 9;
+  const int n = static_cast<int>(a.rows() + b.rows()) + isolated + dense;
+  std::vector<Eigen::Triplet<double>> t;
+  auto copy = [&t](const Eigen::SparseMatrix<double>& block, int offset)
+  {
+    for (int c = 0; c < block.outerSize(); ++c)
+    {
+      for (Eigen::SparseMatrix<double>::InnerIterator it(block, c); it; ++it)
+      {
+        t.emplace_back(offset + static_cast<int>(it.row()), offset + c, it.value());
+      }
+    }
+  };
+  copy(a, 0);
+  copy(b, static_cast<int>(a.rows()));
+  int offset = static_cast<int>(a.rows() + b.rows());
+  for (int i = 0; i < isolated; ++i, ++offset)
+  {
+    t.emplace_back(offset, offset, 2.0 + i);
+  }
+  for (int i = 0; i < dense; ++i) // a dense block: I + 0.5 (all ones)
+  {
+    for (int j = 0; j <= i; ++j)
+    {
+      t.emplace_back(offset + i, offset + j, (i == j ? 1.0 : 0.0) + 0.5);
+    }
+  }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  Eigen::SparseMatrix<double> one(1, 1);
+  one.insert(0, 0) = 4.0;
+  for (const Eigen::SparseMatrix<double>* matrix : { &A, &one })
+  {
+    const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(matrix->rows(), 1.0, 2.0).array().cos();
+    Eigen::Index fill = 0;
+    const Eigen::VectorXd simplicial =
+      SolveWith(*matrix, SparseOrdering::MinimumDegree, x0, &fill, SparseFactorization::Simplicial);
+    const Eigen::VectorXd supernodal =
+      SolveWith(*matrix, SparseOrdering::MinimumDegree, x0, &fill, SparseFactorization::Supernodal);
+    EXPECT_LT((supernodal - x0).cwiseAbs().maxCoeff(), 1e-10);
+    EXPECT_LT((supernodal - simplicial).cwiseAbs().maxCoeff(), 1e-12);
+  }
+  // Every unknown pinned: nothing to factorize, zeros returned.
+  SparseCholeskySolver all;
+  all.SetFactorization(SparseFactorization::Supernodal);
+  all.SetPinned({ 0 });
+  ASSERT_TRUE(all.Factorize(one).Ok());
+  EXPECT_EQ(all.Solve(Eigen::VectorXd::Ones(1)).cwiseAbs().maxCoeff(), 0.0);
+}
+
 // Automatic: nested-dissection patterns and large ones are supernodal, small
 // minimum-degree ones simplicial.
 TEST(SparseCholeskySolver, AutomaticChoosesByOrderingAndSize)
