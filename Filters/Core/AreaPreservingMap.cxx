@@ -842,10 +842,6 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
       maximumSteps, ordering, UV, frozenOutsideSeam);
 }
 
-/// Lowest distance of x to the lines of the edges opposite a vertex in its
-/// faces, signed positive on the side that makes the face counter-clockwise
-/// (the largest value is the Chebyshev centre of the kernel of the 1-ring).
-///   lines  one row (n_x, n_y, c) per face: distance = n . x - c
 /// The untangling (UntangleInvertedFaces) stops once its moving region has
 /// grown this many rings since the last sweep that removed a face. Without
 /// it, colon_rectosigmoid's untangling, stuck at 104 faces from sweep 10 on,
@@ -856,6 +852,10 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
 /// sweep each where it runs at all), so their maps are unchanged.
 constexpr int UntangleStalledRings = 8;
 
+/// Lowest distance of x to the lines of the edges opposite a vertex in its
+/// faces, signed positive on the side that makes the face counter-clockwise
+/// (the largest value is the Chebyshev centre of the kernel of the 1-ring).
+///   lines  one row (n_x, n_y, c) per face: distance = n . x - c
 double LowestEdgeDistance(const std::vector<Eigen::Vector3d>& lines, const Eigen::Vector2d& x)
 {
   double lowest = std::numeric_limits<double>::infinity();
