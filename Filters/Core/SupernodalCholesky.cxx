@@ -167,7 +167,19 @@ void SupernodalCholesky::Analyze(
       this->Position[static_cast<std::size_t>(this->Order[static_cast<std::size_t>(k)])] = k;
     }
     PermutedUpperPattern(lower, this->Position, upperStart, upper);
-    parent = EliminationTree(n, upperStart, upper);
+    // The tree itself is only relabelled: node postorder[k] becomes k.
+    std::vector<int> label(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k)
+    {
+      label[static_cast<std::size_t>(postorder[static_cast<std::size_t>(k)])] = k;
+    }
+    std::vector<int> relabelled(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k)
+    {
+      const int p = parent[static_cast<std::size_t>(postorder[static_cast<std::size_t>(k)])];
+      relabelled[static_cast<std::size_t>(k)] = p == -1 ? -1 : label[static_cast<std::size_t>(p)];
+    }
+    parent.swap(relabelled);
   }
   // Column counts of L (diagonal included) from the row subtrees: row k of L
   // holds the nodes on the tree paths from the entries of row k of A up to k.
@@ -345,7 +357,8 @@ void SupernodalCholesky::Analyze(
       }
     }
   }
-  this->Values.assign(static_cast<std::size_t>(this->ValueStart.back()), 0.0);
+  // Factorize zeroes each panel before assembling it.
+  this->Values.resize(static_cast<std::size_t>(this->ValueStart.back()));
   this->RelativeRow.assign(static_cast<std::size_t>(n), 0);
   this->SmallestPivot = 0.0;
 }
