@@ -266,10 +266,12 @@ inline double NormalizeAngle(double angle)
 /// of the diagram's faces and edges took ~4 % of stage 2 at 100k faces as
 /// two std::sorts.
 ///   items  changed in place, key(item) in [0, range)
+///   start, next, sorted  scratch (their capacity is kept)
 template <typename T, typename Key, typename Less>
-void BucketSort(std::vector<T>& items, int range, const Key& key, const Less& less)
+void BucketSort(std::vector<T>& items, int range, const Key& key, const Less& less,
+  std::vector<int>& start, std::vector<int>& next, std::vector<T>& sorted)
 {
-  std::vector<int> start(static_cast<std::size_t>(range) + 1, 0);
+  start.assign(static_cast<std::size_t>(range) + 1, 0);
   for (const T& item : items)
   {
     ++start[static_cast<std::size_t>(key(item)) + 1];
@@ -278,8 +280,8 @@ void BucketSort(std::vector<T>& items, int range, const Key& key, const Less& le
   {
     start[static_cast<std::size_t>(k) + 1] += start[static_cast<std::size_t>(k)];
   }
-  std::vector<int> next(start.begin(), start.end() - 1);
-  std::vector<T> sorted(items.size());
+  next.assign(start.begin(), start.end() - 1);
+  sorted.resize(items.size());
   for (const T& item : items)
   {
     sorted[static_cast<std::size_t>(next[static_cast<std::size_t>(key(item))]++)] = item;
@@ -293,6 +295,27 @@ void BucketSort(std::vector<T>& items, int range, const Key& key, const Less& le
 }
 
 } // namespace
+
+struct PowerDiagramWorkspace::Buffers
+{
+  std::vector<int> VisibleSites;
+  std::vector<std::array<int, 3>> Faces, SortedFaces;
+  std::vector<PowerEdge> Edges, SortedEdges;
+  std::vector<int> FaceOrder, SortedFaceOrder, FaceRank;
+  std::vector<int> BucketStart, BucketNext;
+  std::vector<double> Centres;
+  std::vector<char> Crossed;
+  std::vector<int> Offsets, Incidence, Fill;
+};
+
+PowerDiagramWorkspace::PowerDiagramWorkspace()
+  : Data(std::make_unique<Buffers>())
+{
+}
+
+PowerDiagramWorkspace::~PowerDiagramWorkspace() = default;
+PowerDiagramWorkspace::PowerDiagramWorkspace(PowerDiagramWorkspace&&) noexcept = default;
+PowerDiagramWorkspace& PowerDiagramWorkspace::operator=(PowerDiagramWorkspace&&) noexcept = default;
 
 Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
   DiskPowerDiagram* diagram, int numberOfThreads)
@@ -339,7 +362,7 @@ std::vector<int> PowerDiagramInsertionOrder(const Eigen::MatrixXd& sites)
 
 Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
   const Eigen::VectorXd& weightCorrections, DiskPowerDiagram* diagram, int numberOfThreads,
-  bool stopAtEmptyCell, const std::vector<int>* insertionOrder)
+  bool stopAtEmptyCell, const std::vector<int>* insertionOrder, PowerDiagramWorkspace* workspace)
 {
   if (diagram == nullptr)
   {
@@ -421,7 +444,10 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
   // |w| is many orders of magnitude above it (sites 1e-11 apart, |w| ~ 0.1).
   auto weightDifference = [W, WL](int a, int b) { return (W[a] - W[b]) + (WL[a] - WL[b]); };
 
-  std::vector<int> visibleSites;
+  PowerDiagramWorkspace local;
+  PowerDiagramWorkspace::Buffers& scratch = (workspace != nullptr ? *workspace : local).Get();
+  std::vector<int>& visibleSites = scratch.VisibleSites;
+  visibleSites.clear();
   visibleSites.reserve(rt.number_of_vertices());
   for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v)
   {
@@ -436,8 +462,10 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
   }
 
   // 2. Faces and their power centres; power edges between visible sites.
-  std::vector<std::array<int, 3>> faces;
-  std::vector<PowerEdge> edges;
+  std::vector<std::array<int, 3>>& faces = scratch.Faces;
+  std::vector<PowerEdge>& edges = scratch.Edges;
+  faces.clear();
+  edges.clear();
   if (rt.dimension() == 2)
   {
     for (auto f = rt.all_faces_begin(); f != rt.all_faces_end(); ++f)
@@ -470,7 +498,8 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
     // of the same problem in one process (or two processes whose heaps differ)
     // gave maps 5e-10 apart. Faces start at their smallest site (orientation
     // kept) and are sorted; edges run from the smaller site to the larger.
-    std::vector<int> faceOrder(faces.size());
+    std::vector<int>& faceOrder = scratch.FaceOrder;
+    faceOrder.resize(faces.size());
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
       std::array<int, 3>& t = faces[f];
@@ -481,9 +510,12 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
     BucketSort(
       faceOrder, static_cast<int>(n),
       [&faces](int f) { return faces[static_cast<std::size_t>(f)][0]; },
-      [&faces](int a, int b) { return faces[a] < faces[b]; });
-    std::vector<int> faceRank(faces.size());
-    std::vector<std::array<int, 3>> sortedFaces(faces.size());
+      [&faces](int a, int b) { return faces[a] < faces[b]; }, scratch.BucketStart,
+      scratch.BucketNext, scratch.SortedFaceOrder);
+    std::vector<int>& faceRank = scratch.FaceRank;
+    std::vector<std::array<int, 3>>& sortedFaces = scratch.SortedFaces;
+    faceRank.resize(faces.size());
+    sortedFaces.resize(faces.size());
     for (std::size_t r = 0; r < faceOrder.size(); ++r)
     {
       faceRank[static_cast<std::size_t>(faceOrder[r])] = static_cast<int>(r);
@@ -503,7 +535,8 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
     }
     BucketSort(
       edges, static_cast<int>(n), [](const PowerEdge& edge) { return edge.A; },
-      [](const PowerEdge& a, const PowerEdge& b) { return a.A != b.A ? a.A < b.A : a.B < b.B; });
+      [](const PowerEdge& a, const PowerEdge& b) { return a.A != b.A ? a.A < b.A : a.B < b.B; },
+      scratch.BucketStart, scratch.BucketNext, scratch.SortedEdges);
   }
   else if (rt.dimension() == 1)
   {
@@ -531,7 +564,8 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
     }
   }
 
-  std::vector<double> centres(2 * faces.size());
+  std::vector<double>& centres = scratch.Centres;
+  centres.resize(2 * faces.size());
   ParallelFor(faces.size(), numberOfThreads,
     [&](std::size_t begin, std::size_t end)
     {
@@ -614,7 +648,8 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
   // it holds the whole disk, which an edge that does cross it rules out.
   if (stopAtEmptyCell && n > 1)
   {
-    std::vector<char> crossed(static_cast<std::size_t>(n), 0);
+    std::vector<char>& crossed = scratch.Crossed;
+    crossed.assign(static_cast<std::size_t>(n), 0);
     bool anyCrossing = false;
     for (const PowerEdge& e : edges)
     {
@@ -635,7 +670,8 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
   }
 
   // 3. Cells: CSR incidence of edges, then the clipped boundary of each cell.
-  std::vector<int> offsets(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<int>& offsets = scratch.Offsets;
+  offsets.assign(static_cast<std::size_t>(n) + 1, 0);
   for (const PowerEdge& e : edges)
   {
     ++offsets[e.A + 1];
@@ -645,9 +681,11 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
   {
     offsets[i + 1] += offsets[i];
   }
-  std::vector<int> incidence(static_cast<std::size_t>(offsets[n]));
+  std::vector<int>& incidence = scratch.Incidence;
+  incidence.resize(static_cast<std::size_t>(offsets[n]));
   {
-    std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+    std::vector<int>& fill = scratch.Fill;
+    fill.assign(offsets.begin(), offsets.end() - 1);
     for (std::size_t k = 0; k < edges.size(); ++k)
     {
       incidence[fill[edges[k].A]++] = static_cast<int>(k);

@@ -22,10 +22,34 @@
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <vector>
 
 namespace omtparam
 {
+
+/// Scratch memory of ComputeDiskPowerDiagram kept from one call to the next.
+/// A solver that computes many diagrams of the same sites (the OMT: 2-3 per
+/// Newton step) passes one workspace to all of them, so the dozen buffers of
+/// a diagram (faces, edges, their sort, the cell incidence) keep their
+/// capacity instead of being allocated, freed and given back to the system
+/// each time; the page faults of touching them again were ~13 % of the
+/// transport's time on amoeba_annulus. One workspace per thread at a time.
+class PowerDiagramWorkspace
+{
+public:
+  PowerDiagramWorkspace();
+  ~PowerDiagramWorkspace();
+  PowerDiagramWorkspace(PowerDiagramWorkspace&&) noexcept;
+  PowerDiagramWorkspace& operator=(PowerDiagramWorkspace&&) noexcept;
+
+  /// The buffers (defined where they are used).
+  struct Buffers;
+  Buffers& Get() { return *this->Data; }
+
+private:
+  std::unique_ptr<Buffers> Data;
+};
 
 /// Cells of a power diagram clipped by the unit disk.
 struct DiskPowerDiagram
@@ -82,9 +106,11 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
 ///   insertionOrder  PowerDiagramInsertionOrder(sites), computed once by a
 ///         caller that computes many diagrams of the same sites; null: sorted
 ///         here; anything but a permutation of the sites is InvalidParameter
+///   workspace  scratch memory reused between calls; null: allocated here
 Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
   const Eigen::VectorXd& weightCorrections, DiskPowerDiagram* diagram, int numberOfThreads = 0,
-  bool stopAtEmptyCell = false, const std::vector<int>* insertionOrder = nullptr);
+  bool stopAtEmptyCell = false, const std::vector<int>* insertionOrder = nullptr,
+  PowerDiagramWorkspace* workspace = nullptr);
 
 /// The order in which ComputeDiskPowerDiagram inserts the sites into the
 /// regular triangulation: CGAL's spatial sort (Hilbert order) of the points,

@@ -226,6 +226,22 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
   {
     coarseExponents.push_back(std::min(exponent, LowestExponent));
   }
+  // One trial step: its weights, diagram and verdict. It reads only what
+  // the Newton step fixed, so two can be computed at once. The trials, the
+  // best one and their workspaces live across the Newton steps, so that the
+  // diagrams' buffers are reused rather than allocated again.
+  struct Trial
+  {
+    DiskPowerDiagram Diagram;
+    Eigen::VectorXd Weights, WeightsLow;
+    Status Outcome = Status::Success();
+    bool Accepted = false;
+    double Residual = 0.0;
+    PowerDiagramWorkspace Workspace;
+  };
+  Trial trials[2];
+  DiskPowerDiagram best;
+  Eigen::VectorXd bestWeights, bestWeightsLow;
   for (; error >= options.Tolerance; ++iteration)
   {
     if (iteration >= options.MaximumIterations)
@@ -278,16 +294,6 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
     // conformal map (amoeba_annulus: 56 halvings).
     const double first = std::min(1.0, 4.0 * lastStep);
     const Eigen::VectorXd areaResidual = diagram.CellAreas - targetAreas;
-    // One trial step: its weights, diagram and verdict. It reads only what
-    // the Newton step fixed, so two can be computed at once.
-    struct Trial
-    {
-      DiskPowerDiagram Diagram;
-      Eigen::VectorXd Weights, WeightsLow;
-      Status Outcome = Status::Success();
-      bool Accepted = false;
-      double Residual = 0.0;
-    };
     auto evaluate = [&](int exponent, int threads, Trial& trial)
     {
       trial.Accepted = false;
@@ -299,8 +305,8 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
         // Any empty cell rejects the step, so the diagram may stop as soon as
         // it finds one (most rejected trials: exterior-loop cells pushed out
         // of the disk).
-        trial.Outcome = ComputeDiskPowerDiagram(
-          sites, trial.Weights, trial.WeightsLow, &trial.Diagram, threads, true, &insertionOrder);
+        trial.Outcome = ComputeDiskPowerDiagram(sites, trial.Weights, trial.WeightsLow,
+          &trial.Diagram, threads, true, &insertionOrder, &trial.Workspace);
         if (!trial.Outcome.Ok() || !trial.Diagram.Complete)
         {
           return;
@@ -322,9 +328,6 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
           std::string("OMT: the power diagram of a trial step failed (") + exception.what() + ")");
       }
     };
-    Trial trials[2];
-    DiskPowerDiagram best;
-    Eigen::VectorXd bestWeights, bestWeightsLow;
     double bestResidual = 0.0;
     int rejected = -1;
     int trialsThisStep = 0;
@@ -417,7 +420,7 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
     lastStep = std::ldexp(first, -accepted);
     weights.swap(bestWeights);
     weightsLow.swap(bestWeightsLow);
-    diagram = std::move(best);
+    std::swap(diagram, best);
     error = MaxRelativeError(diagram.CellAreas, targetAreas);
   }
   if (options.Progress)
