@@ -504,3 +504,53 @@ TEST(PowerDiagramDisk, GivenInsertionOrderGivesTheSameDiagram)
   EXPECT_EQ(ComputeDiskPowerDiagram(sites, weights, zero, &given, 0, false, &outOfRange).Code,
     omtparam::StatusCode::InvalidParameter);
 }
+
+TEST(PowerDiagramDisk, ReusedWorkspaceGivesTheSameDiagrams)
+{
+  // One workspace through diagrams of other sizes and weights, stopped and
+  // full, collinear and two-dimensional: each equals the diagram computed
+  // without one, bit for bit (no state leaks from the last call).
+  omtparam::PowerDiagramWorkspace workspace;
+  std::mt19937 generator(21);
+  std::uniform_real_distribution<double> uniform(0.0, 2e-3);
+  int compared = 0;
+  for (const int n : { 3000, 200, 5000, 1, 800 })
+  {
+    const Eigen::MatrixXd sites = RandomSitesInDisk(n, 0.99, static_cast<unsigned>(n));
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+    Eigen::VectorXd weights(n);
+    for (int i = 0; i < n; ++i)
+    {
+      weights(i) = uniform(generator);
+    }
+    for (const bool stop : { false, true })
+    {
+      DiskPowerDiagram fresh, reused;
+      ASSERT_TRUE(ComputeDiskPowerDiagram(sites, weights, zero, &fresh, 0, stop).Ok());
+      ASSERT_TRUE(
+        ComputeDiskPowerDiagram(sites, weights, zero, &reused, 0, stop, nullptr, &workspace).Ok());
+      EXPECT_EQ(fresh.Complete, reused.Complete);
+      EXPECT_EQ(fresh.NumberOfHiddenSites, reused.NumberOfHiddenSites);
+      EXPECT_EQ((fresh.CellAreas - reused.CellAreas).cwiseAbs().maxCoeff(), 0.0);
+      EXPECT_EQ((fresh.CellCentroids - reused.CellCentroids).cwiseAbs().maxCoeff(), 0.0);
+      ASSERT_EQ(fresh.Edges.rows(), reused.Edges.rows());
+      if (fresh.Edges.rows() > 0)
+      {
+        EXPECT_EQ((fresh.Edges - reused.Edges).cwiseAbs().maxCoeff(), 0);
+        EXPECT_EQ((fresh.EdgeLengths - reused.EdgeLengths).cwiseAbs().maxCoeff(), 0.0);
+      }
+      compared += fresh.Complete ? 1 : 0;
+    }
+  }
+  // Collinear sites (the one-dimensional triangulation) after the others.
+  Eigen::MatrixXd line(4, 2);
+  line << -0.6, 0.0, -0.2, 0.0, 0.3, 0.0, 0.7, 0.0;
+  const Eigen::VectorXd four = Eigen::VectorXd::Zero(4);
+  DiskPowerDiagram fresh, reused;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(line, four, four, &fresh).Ok());
+  ASSERT_TRUE(
+    ComputeDiskPowerDiagram(line, four, four, &reused, 0, false, nullptr, &workspace).Ok());
+  EXPECT_EQ((fresh.CellAreas - reused.CellAreas).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(reused.Edges.rows(), 3);
+  EXPECT_GE(compared, 5); // the full diagrams, at least, were compared
+}
