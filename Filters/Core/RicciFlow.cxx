@@ -1197,6 +1197,17 @@ Status SolveHarmonicInterior(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   return Status::Success();
 }
 
+/// Inexact outer iterations. Each boundary update is made once Newton has
+/// brought the curvature error below InexactInnerTolerance times the last
+/// update's change of the boundary targets (their largest, in radians), and
+/// the first one below FirstInnerTolerance times the initial error, instead of
+/// at the tolerance every time: the targets the flow converges to are the
+/// same, at 2.3-2.7x fewer Newton steps on the real meshes (amoeba_annulus
+/// 53 -> 20, hand_disk 37 -> 13) with the same outer iterations, roundness and
+/// angle error (Documentation/AlgorithmNotes-RicciFlow.md).
+constexpr double InexactInnerTolerance = 0.1;
+constexpr double FirstInnerTolerance = 0.01;
+
 /// Counters of one or more flow runs (RunFlow adds to them).
 struct FlowCounters
 {
@@ -1235,6 +1246,9 @@ Status RunFlow(FlowSolver& solver, const RicciFlowOptions& options, bool roundLo
   bool flippedForValidity = false;
   double error = solver.CurvatureError();
   bool converged = false;
+  // The curvature error at which the next boundary update is made: the
+  // targets are only solved to the tolerance once they have stopped moving.
+  double innerTolerance = roundLoops ? std::max(tol, FirstInnerTolerance * initialError) : tol;
   auto fill = [&]()
   {
     run.NewtonIterations += newton;
@@ -1257,13 +1271,18 @@ Status RunFlow(FlowSolver& solver, const RicciFlowOptions& options, bool roundLo
       converged = true;
       break;
     }
-    if (error <= tol)
+    if (error <= innerTolerance)
     {
       const double roundness = solver.IntrinsicRoundness();
       if (roundness <= 0.5 * options.RoundnessTolerance)
       {
-        converged = true;
-        break;
+        if (error <= tol)
+        {
+          converged = true;
+          break;
+        }
+        innerTolerance = tol; // round: only the curvature is left to converge
+        continue;
       }
       if (outer >= options.MaximumOuterIterations)
       {
@@ -1272,6 +1291,7 @@ Status RunFlow(FlowSolver& solver, const RicciFlowOptions& options, bool roundLo
       const Eigen::VectorXd x = solver.BoundaryTargets();
       Eigen::VectorXd g;
       solver.RuleTargets(g);
+      innerTolerance = std::max(tol, InexactInnerTolerance * (g - x).cwiseAbs().maxCoeff());
       historyX.push_back(x);
       historyG.push_back(g);
       if (static_cast<int>(historyX.size()) > history + 1)
