@@ -69,6 +69,7 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -309,6 +310,19 @@ constexpr int SplitRefinementVertices = 4000;
 /// 1 % over and splits with none.
 constexpr double SplitRefinementTangledFaces = 0.05;
 
+/// What a refinement pass allocates that the next pass can reuse: its
+/// factorization (the factor's panels keep their capacity across patterns)
+/// and its Gauss-Newton triplets. A new solver and triplet list per pass
+/// touched fresh memory each time, and on the development machine a first
+/// touch costs ~9 us per 4 KiB page: on amoeba_annulus the factor's panels
+/// alone took 4-6 ms of each 7k-unknown analysis, against ~3 ms per numeric
+/// factorization. One workspace per thread (RefineFaceAreasInHalves).
+struct RefinementWorkspace
+{
+  SparseCholeskySolver Solver;
+  std::vector<Eigen::Triplet<double>> Triplets;
+};
+
 /// Flags of the vertices a local refinement pass holds: all but those within
 /// `rings` rings of the faces f with moves(f).
 ///   F  #F by 3, vertexRings  VertexRings(#V, F)
@@ -351,6 +365,7 @@ std::vector<bool> FrozenOutsideFaces(const Eigen::MatrixXi& F,
 ///         (LoopSmoothnessWeight)
 ///   maximumSteps  accepted steps at most
 ///   ordering  of the sparse factorizations (OMTOptions::RefinementOrdering)
+///   workspace  the solver and triplets, reused from the last pass
 ///   UV  #V by 2, refined in place
 ///   frozen  #V flags of vertices that must not move, or empty (none)
 ///   returns the number of accepted steps
@@ -358,7 +373,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   const std::vector<int>& exteriorLoop, bool slideExteriorLoop,
   const std::vector<std::vector<int>>& holes, const std::vector<double>& holeTargets,
   const std::vector<std::vector<int>>& innerLoops, int maximumSteps, SparseOrdering ordering,
-  Eigen::MatrixXd& UV, const std::vector<bool>& frozen = {})
+  RefinementWorkspace& workspace, Eigen::MatrixXd& UV, const std::vector<bool>& frozen = {})
 {
   const int nv = static_cast<int>(UV.rows());
   const Eigen::Index m = F.rows();
@@ -403,7 +418,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     }
     return sum;
   };
-  SparseCholeskySolver solver;
+  SparseCholeskySolver& solver = workspace.Solver;
   solver.SetOrdering(ordering);
   int nonPositive = 0;
   double current = energy(UV, &nonPositive);
@@ -436,7 +451,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   }
   double lambda = 1e-3;
   int accepted = 0;
-  std::vector<Eigen::Triplet<double>> triplets;
+  std::vector<Eigen::Triplet<double>>& triplets = workspace.Triplets;
   // Accepted steps in a row that lowered sum r^2 by less than StalledStepDecrease.
   int stalledSteps = 0;
   for (int step = 0; step < maximumSteps && current > 0.0 && stalledSteps < StalledSteps; ++step)
@@ -734,13 +749,15 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
 ///         NumberOfThreads (1: the halves one after the other, with the same
 ///         result)
 ///   vertexRings  VertexRings(#V, F)
+///   workspaces  one per half (the first also for the seam or whole pass)
 ///   other arguments as RefineFaceAreas
 ///   returns the accepted steps of the longer half plus those of the seam pass
 int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   const std::vector<int>& exteriorLoop, bool slideExteriorLoop,
   const std::vector<std::vector<int>>& holes, const std::vector<double>& holeTargets,
   const std::vector<std::vector<int>>& innerLoops, int maximumSteps, const OMTOptions& options,
-  const std::vector<std::vector<int>>& vertexRings, int axis, Eigen::MatrixXd& UV,
+  const std::vector<std::vector<int>>& vertexRings, int axis,
+  std::array<RefinementWorkspace, 2>& workspaces, Eigen::MatrixXd& UV,
   const std::vector<bool>& frozen = {})
 {
   const SparseOrdering ordering = options.RefinementOrdering;
@@ -760,7 +777,7 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
       SplitRefinementTangledFaces * static_cast<double>(F.rows()))
   {
     return RefineFaceAreas(F, targets, exteriorLoop, slideExteriorLoop, holes, holeTargets,
-      innerLoops, maximumSteps, ordering, UV, frozen);
+      innerLoops, maximumSteps, ordering, workspaces[0], UV, frozen);
   }
   const auto middle = coordinates.begin() + static_cast<std::ptrdiff_t>(coordinates.size() / 2);
   std::nth_element(coordinates.begin(), middle, coordinates.end());
@@ -811,7 +828,8 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
   auto refineHalf = [&](int h)
   {
     steps[h] = RefineFaceAreas(F, targets, exteriorLoop, slideExteriorLoop, holes, holeTargets,
-      innerLoops, maximumSteps, ordering, halfUV[h], frozenInHalf[h]);
+      innerLoops, maximumSteps, ordering, workspaces[static_cast<std::size_t>(h)], halfUV[h],
+      frozenInHalf[h]);
   };
   RunPair(
     options.NumberOfThreads != 1 && std::thread::hardware_concurrency() != 1,
@@ -839,7 +857,7 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
   }
   return std::max(steps[0], steps[1]) +
     RefineFaceAreas(F, targets, exteriorLoop, slideExteriorLoop, holes, holeTargets, innerLoops,
-      maximumSteps, ordering, UV, frozenOutsideSeam);
+      maximumSteps, ordering, workspaces[0], UV, frozenOutsideSeam);
 }
 
 /// The untangling (UntangleInvertedFaces) stops once its moving region has
@@ -1308,6 +1326,7 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     }
   }
   result->RefinementSteps = 0;
+  std::array<RefinementWorkspace, 2> refinementWorkspaces;
   auto refine = [&](Eigen::MatrixXd& uv)
   {
     // Face targets: 3-D areas times the importance of the face (mean of its
@@ -1365,7 +1384,7 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     }
     faceTargets *= freeArea / faceTargets.sum();
     int steps = RefineFaceAreasInHalves(mesh3d.F, faceTargets, circle, false, holes, holeTargets,
-      innerLoops, faceAreaRefinementSteps, options, rings, 0, uv);
+      innerLoops, faceAreaRefinementSteps, options, rings, 0, refinementWorkspaces, uv);
     if ((SignedFaceAreas2D(uv, mesh3d.F).array() <= 0.0).any())
     {
       // Faces the refinement could not turn: untangle them; the sliding pass
@@ -1395,8 +1414,9 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
         return std::abs(residual(f)) > SlidingPassResidual || onBoundary[mesh3d.F(f, 0)] ||
           onBoundary[mesh3d.F(f, 1)] || onBoundary[mesh3d.F(f, 2)];
       });
-    steps += RefineFaceAreasInHalves(mesh3d.F, faceTargets, circle, true, holes, holeTargets,
-      innerLoops, faceAreaRefinementSteps, options, rings, 1, uv, slidingFrozen);
+    steps +=
+      RefineFaceAreasInHalves(mesh3d.F, faceTargets, circle, true, holes, holeTargets, innerLoops,
+        faceAreaRefinementSteps, options, rings, 1, refinementWorkspaces, uv, slidingFrozen);
     // More passes while some face is still over 1.7 times its target, none
     // is inverted (then more passes do not help: colon_rectosigmoid) and the
     // passes still move: measured (10 steps per pass) max area ratio
@@ -1418,8 +1438,9 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
       }
       const std::vector<bool> frozen = FrozenOutsideFaces(
         mesh3d.F, rings, ExtraPassRings, [&](Eigen::Index f) { return ratio(f) > 1.5; });
-      const int more = RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets,
-        innerLoops, faceAreaRefinementSteps, options.RefinementOrdering, uv, frozen);
+      const int more =
+        RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets, innerLoops,
+          faceAreaRefinementSteps, options.RefinementOrdering, refinementWorkspaces[0], uv, frozen);
       steps += more;
       if (more == 0)
       {

@@ -152,6 +152,8 @@ struct SparseCholeskySolver::Internals
   std::vector<int> Reduced;
   std::vector<int> Full;
   Eigen::Index Size = -1;
+  // The reduced matrix's entries, kept for their capacity.
+  std::vector<Eigen::Triplet<double>> Entries;
   // Pattern of the last analysed reduced matrix.
   std::vector<int> OuterIndex;
   std::vector<int> InnerIndex;
@@ -273,7 +275,8 @@ Status SparseCholeskySolver::Factorize(const Eigen::SparseMatrix<double>& A, dou
   // (rows sorted because A's inner indices are sorted).
   Eigen::SparseMatrix<double> R(m, m);
   {
-    std::vector<Eigen::Triplet<double>> entries;
+    std::vector<Eigen::Triplet<double>>& entries = d.Entries;
+    entries.clear();
     entries.reserve(static_cast<size_t>(A.nonZeros() / 2 + m));
     for (Eigen::Index c = 0; c < A.outerSize(); ++c)
     {

@@ -357,8 +357,14 @@ void SupernodalCholesky::Analyze(
       }
     }
   }
-  // Factorize zeroes each panel before assembling it.
-  this->Values.resize(static_cast<std::size_t>(this->ValueStart.back()));
+  // Factorize zeroes each panel before assembling it. A factor reused for a
+  // larger pattern drops its old values rather than copying them over.
+  const std::size_t values = static_cast<std::size_t>(this->ValueStart.back());
+  if (values > this->Values.capacity())
+  {
+    std::vector<double>().swap(this->Values);
+  }
+  this->Values.resize(values);
   this->RelativeRow.assign(static_cast<std::size_t>(n), 0);
   this->SmallestPivot = 0.0;
 }
