@@ -31,6 +31,28 @@ namespace
 /// less than the grids'.
 constexpr int SupernodalThreshold = 30000;
 
+/// Approximate minimum degree for Eigen's simplicial Cholesky (its Ordering
+/// concept), given both triangles of a symmetric pattern, as the simplicial
+/// analysis and FillReducingOrder pass it. Eigen's AMDOrdering first forms
+/// the pattern of A + A^T, which for a symmetric A is A again (a transpose,
+/// then a sum): 0.28 ms of the 3.0 ms analysis of amoeba_annulus' 7,343
+/// transport unknowns, AMD itself 2.0 ms. One transpose (0.09 ms) gives that
+/// pattern with the same sorted columns, so the order is the same.
+struct SymmetricMinimumDegreeOrdering
+{
+  using PermutationType = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+
+  ///   A  n by n, both triangles of a structurally symmetric matrix
+  ///   permutation  output: position in the new order -> original unknown
+  template <typename MatrixType>
+  void operator()(const MatrixType& A, PermutationType& permutation)
+  {
+    Eigen::SparseMatrix<typename MatrixType::Scalar, Eigen::ColMajor, int> symmetric =
+      A.transpose();
+    Eigen::internal::minimum_degree_ordering(symmetric, permutation);
+  }
+};
+
 /// Fill-reducing ordering for Eigen's simplicial Cholesky (its Ordering
 /// concept): METIS nested dissection, or AMD without METIS and below
 /// NestedDissectionThreshold graph nodes. On the real meshes nested
@@ -57,7 +79,7 @@ struct NestedDissectionOrdering
       return;
     }
 #endif
-    Eigen::AMDOrdering<int>()(A, permutation);
+    SymmetricMinimumDegreeOrdering()(A, permutation);
   }
 
 #ifdef OMTPARAM_HAS_METIS
@@ -170,7 +192,7 @@ struct SparseCholeskySolver::Internals
   // One simplicial factorization object per ordering (Eigen fixes it at compile time).
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, NestedDissectionOrdering>
     NestedDissectionLDLT;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, SymmetricMinimumDegreeOrdering>
     MinimumDegreeLDLT;
 
   /// Calls function(factorization) on the one of the current ordering.
@@ -209,7 +231,7 @@ struct SparseCholeskySolver::Internals
     NestedDissectionOrdering::PermutationType permutation;
     if (this->Ordering == SparseOrdering::MinimumDegree)
     {
-      Eigen::AMDOrdering<int>()(full, permutation);
+      SymmetricMinimumDegreeOrdering()(full, permutation);
     }
     else
     {
