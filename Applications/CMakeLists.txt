@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Surface file reading and writing, shared by the tool, the tests and the benchmarks.
-add_library(OMTParamIO STATIC MeshFileIO.cxx Screenshot.cxx)
+add_library(OMTParamIO STATIC MeshFileIO.cxx ProcessMemory.cxx Screenshot.cxx)
 target_include_directories(OMTParamIO PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(OMTParamIO PUBLIC
   OMTParamCore OMTParam::Filters

@@ -7,6 +7,7 @@
 // Exit codes: 0 success; 2 invalid input or arguments (one "error:" line on
 // stderr naming the defect); 1 the solver failed.
 #include "MeshFileIO.h"
+#include "ProcessMemory.h"
 #include "Screenshot.h"
 
 #include "vtkCellData.h"
@@ -504,6 +505,7 @@ int ParseArguments(int argc, char* argv[], Options* options, bool* exitNow)
 
 int main(int argc, char* argv[])
 {
+  omtparam_io::KeepFreedMemory();
   Options options;
   bool exitNow = false;
   if (const int code = ParseArguments(argc, argv, &options, &exitNow); code != 0 || exitNow)

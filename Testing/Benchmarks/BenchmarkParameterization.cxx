@@ -33,6 +33,7 @@
 #include "BijectiveDiskMap.h"
 #include "Distortion.h"
 #include "MeshFileIO.h"
+#include "ProcessMemory.h"
 #include "RicciFlow.h"
 #include "SparseSolver.h"
 #include "vtkParameterizationInput.h"
@@ -964,6 +965,7 @@ int Usage(const char* program)
 
 int main(int argc, char* argv[])
 {
+  omtparam_io::KeepFreedMemory();
   Options options;
   for (int i = 1; i < argc; ++i)
   {

@@ -11,6 +11,7 @@
 // Set VTK_SMP_BACKEND_IN_USE=STDThread (Debian's default backend is Sequential).
 #include "DiskResampling.h"
 #include "MeshFileIO.h"
+#include "ProcessMemory.h"
 #include "SyntheticMeshes.h"
 
 #include "vtkDoubleArray.h"
@@ -56,6 +57,7 @@ double Best(int repeats, const F& f)
 
 int main(int argc, char* argv[])
 {
+  omtparam_io::KeepFreedMemory();
   std::vector<int> resolutions;
   for (int a = 1; a < argc; ++a)
   {

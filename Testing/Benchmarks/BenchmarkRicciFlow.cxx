@@ -11,6 +11,7 @@
 //   BenchmarkRicciFlow [FOLDER] [--markdown FILE] [--repeat N]
 #include "Distortion.h"
 #include "MeshFileIO.h"
+#include "ProcessMemory.h"
 #include "RicciFlow.h"
 #include "vtkParameterizationInput.h"
 
@@ -86,6 +87,7 @@ std::string RunScheme(const std::string& name, const vtkParameterizationInput& p
 
 int main(int argc, char* argv[])
 {
+  omtparam_io::KeepFreedMemory();
   std::string folder = "../shared/data/meshes";
   std::string markdown;
   int repeat = 1;
