@@ -55,18 +55,26 @@ struct SymmetricMinimumDegreeOrdering
 
 /// Fill-reducing ordering for Eigen's simplicial Cholesky (its Ordering
 /// concept): METIS nested dissection, or AMD without METIS and below
-/// NestedDissectionThreshold graph nodes. On the real meshes nested
-/// dissection leaves 14-15 % less fill than AMD, and stage 2 at 100k faces
-/// runs 1.2-1.3x faster with it ordering the refinement
-/// (Documentation/AlgorithmNotes-OMT.md). Consecutive unknowns whose columns
-/// have the same pattern (the x and y of one vertex) become one graph node, so
-/// METIS orders a graph half the size and keeps each pair together.
+/// NestedDissectionThreshold graph nodes. Nested dissection leaves 14-15 %
+/// less fill than AMD on the real meshes at 100k faces; since the refinement
+/// runs in halves, supernodally, that no longer buys time below the
+/// threshold (Documentation/AlgorithmNotes-OMT.md). Consecutive unknowns whose
+/// columns have the same pattern (the x and y of one vertex) become one graph
+/// node, so METIS orders a graph half the size and keeps each pair together.
 struct NestedDissectionOrdering
 {
   using PermutationType = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
 
-  /// Below this many graph nodes AMD is used (METIS gains nothing there).
-  static constexpr int NestedDissectionThreshold = 2000;
+  /// Below this many graph nodes AMD is used. METIS took 8-14 ms for the
+  /// ~3,500-node halves of amoeba_annulus' refinement passes (AMD ~1 ms),
+  /// one at a time (its lock below), and the factorizations it saved did not
+  /// pay for it up to the 27k-node halves of hand_disk; at the 106k-node
+  /// halves of hand_disk subdivided once (423k faces) AMD's refinement was
+  /// still 0.5 s faster (8.2 s against 8.7 s) but needed 10 % more memory
+  /// (1,055 MiB peak against 958). Measured 2026-12-22, end to end:
+  /// lion_face_5holes 1.20 -> 1.14 s, face_alex_3holes 0.77 -> 0.72 s,
+  /// colon_descending 1.80 -> 1.71 s, hand_disk 5.77 -> 5.55-5.58 s.
+  static constexpr int NestedDissectionThreshold = 50000;
 
   ///   A  n by n, both triangles of a structurally symmetric matrix
   ///   permutation  output: position in the new order -> original unknown

@@ -31,10 +31,10 @@ enum class SparseOrdering
   /// follows the power diagram's adjacency).
   MinimumDegree,
   /// Nested dissection (METIS) where it is built in and the graph has at
-  /// least 2000 nodes, AMD otherwise: less fill and faster factorizations
-  /// for a pattern factorized many times (the face-area refinement), at
-  /// several times AMD's analysis cost. Such patterns are factorized
-  /// supernodally at any size (SparseFactorization::Automatic).
+  /// least 50,000 nodes, AMD otherwise: less fill for a large pattern
+  /// factorized many times (the face-area refinement), at several times
+  /// AMD's analysis cost. Such patterns are factorized supernodally at any
+  /// size (SparseFactorization::Automatic).
   NestedDissection
 };
 

@@ -181,14 +181,15 @@ TEST(SparseCholeskySolver, ReusesAnalysisAndFixesGauge)
 
 // Both orderings solve the same mesh-like systems to rounding, scalar and in
 // 2 by 2 blocks (where the pairs are ordered as one graph node); with METIS
-// the nested dissection leaves less fill than AMD: measured 6 % less on this
-// regular 200 x 200 grid (AMD is near its best on regular grids), 15 % on the
-// real meshes at 100k faces (Documentation/AlgorithmNotes-OMT.md).
+// the nested dissection leaves less fill than AMD on this regular 230 x 230
+// grid (52,900 graph nodes, above the threshold of 50,000; AMD is near its
+// best on regular grids), 15 % on the real meshes at 100k faces
+// (Documentation/AlgorithmNotes-OMT.md).
 TEST(SparseCholeskySolver, NestedDissectionSolvesWithLessFill)
 {
   for (int block : { 1, 2 })
   {
-    const Eigen::SparseMatrix<double> A = GridMatrix(200, block, 1e-3);
+    const Eigen::SparseMatrix<double> A = GridMatrix(230, block, 1e-3);
     const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0).array().sin();
     Eigen::Index fillAMD = 0, fillNested = 0;
     const Eigen::VectorXd xAMD = SolveWith(A, SparseOrdering::MinimumDegree, x0, &fillAMD);
@@ -207,7 +208,7 @@ TEST(SparseCholeskySolver, NestedDissectionSolvesWithLessFill)
   }
 }
 
-// Below 2000 graph nodes NestedDissection is AMD: the same factor, the same bits.
+// Below 50,000 graph nodes NestedDissection is AMD: the same factor, the same bits.
 TEST(SparseCholeskySolver, SmallSystemsKeepMinimumDegree)
 {
   const Eigen::SparseMatrix<double> A = GridMatrix(30, 2, 1e-3); // 900 nodes, 1800 unknowns
