@@ -1325,7 +1325,6 @@ Status RunFlow(FlowSolver& solver, const RicciFlowOptions& options, bool roundLo
       return Status(StatusCode::NotConverged, msg.str());
     }
     ++newton;
-    const int flipsBefore = solver.Flips;
     const bool fresh = needFactorization;
     if (fresh)
     {
@@ -1451,8 +1450,16 @@ Status RunFlow(FlowSolver& solver, const RicciFlowOptions& options, bool roundLo
         needFactorization = true;
       }
     }
-    // Reuse the factorization while it gives fast (near-Newton) reduction.
-    if (solver.Merit() > 1e-2 * merit0 || solver.Flips != flipsBefore)
+    // Reuse the factorization while it gives fast (near-Newton) reduction,
+    // also across the Delaunay flips of the step: the Hessian of the flipped
+    // triangulation differs in a few entries, and a stale factorization that
+    // no longer cuts the merit is replaced after two trials anyway (above).
+    // Refactorizing at every flip took 2x the factorizations: amoeba_annulus
+    // 9 -> 5 (stage 1 0.12 -> 0.09 s), colon_descending 0.26 -> 0.19 s,
+    // face_disk 0.23 -> 0.17 s, the other real meshes equal or faster, with
+    // 0-3 more Newton steps and the same roundness and angle error
+    // (AlgorithmNotes-RicciFlow.md).
+    if (solver.Merit() > 1e-2 * merit0)
     {
       needFactorization = true;
     }
