@@ -288,10 +288,13 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
     // diagrams than they saved steps: amoeba_annulus, colon_descending,
     // hand_disk, aphrodite_disk). Three halvings follow; if they fail, the
     // step is searched on its exponent: down by 2^-8 until accepted, then
-    // bisected back up to within a factor 2 of a rejected one. That finds the
-    // step of plain halving (when acceptance is monotone in t) in ~10
-    // diagrams instead of up to 57, the first step from a compressed
-    // conformal map (amoeba_annulus: 56 halvings).
+    // searched back up to within a factor 2 of a rejected one, at a third and
+    // two thirds of the interval at a time (a pair of trials on two threads
+    // narrows it as far as two bisections: amoeba_annulus' first step
+    // 19..27 in two rounds instead of three). That finds the step of plain
+    // halving (when acceptance is monotone in t) in ~10 diagrams instead of
+    // up to 57, the first step from a compressed conformal map
+    // (amoeba_annulus: 56 halvings).
     const double first = std::min(1.0, 4.0 * lastStep);
     const Eigen::VectorXd areaResidual = diagram.CellAreas - targetAreas;
     auto evaluate = [&](int exponent, int threads, Trial& trial)
@@ -390,8 +393,11 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
       }
       while (accepted > rejected + 1 && status.Ok())
       {
-        const int middle = (accepted + rejected) / 2;
-        accepted = firstAccepted({ middle }) == middle ? middle : accepted;
+        const int gap = accepted - rejected;
+        const int found =
+          firstAccepted(gap >= 3 ? std::vector<int>{ rejected + gap / 3, rejected + (2 * gap) / 3 }
+                                 : std::vector<int>{ rejected + 1 });
+        accepted = found >= 0 ? found : accepted;
       }
       return accepted;
     };
