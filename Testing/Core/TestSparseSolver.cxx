@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/SparseCore>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -380,5 +382,79 @@ TEST(SparseCholeskySolver, SupernodalRefusesIndefiniteMatrices)
     SparseCholeskySolver singular;
     singular.SetFactorization(factorization);
     EXPECT_FALSE(singular.Factorize(GridMatrix(30, 1, 0.0)).Ok());
+  }
+}
+
+// The shift argument: added to every diagonal entry of the reduced matrix,
+// also where the matrix stores none, with upper-triangle entries ignored and
+// pinned rows dropped; checked against a dense solve of the shifted system.
+TEST(SparseCholeskySolver, ShiftAddsToEveryDiagonalEntry)
+{
+  const int n = 40;
+  std::vector<Eigen::Triplet<double>> entries;
+  std::mt19937 generator(3);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (int i = 0; i < n; ++i)
+  {
+    if (i % 3 != 0)
+    {
+      entries.emplace_back(i, i, 0.5 + std::abs(uniform(generator))); // every third stored empty
+    }
+    for (int j : { i + 1, i + 7 })
+    {
+      if (j < n)
+      {
+        const double value = 0.1 * uniform(generator);
+        entries.emplace_back(j, i, value); // lower
+        entries.emplace_back(i, j, 99.0);  // upper: must be ignored
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(entries.begin(), entries.end());
+  const std::vector<int> pinned = { 5, 17 };
+  const double shift = 2.0;
+  Eigen::MatrixXd dense =
+    Eigen::MatrixXd(Eigen::SparseMatrix<double>(A.triangularView<Eigen::Lower>()))
+      .selfadjointView<Eigen::Lower>();
+  dense.diagonal().array() += shift;
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
+  std::vector<int> free;
+  for (int i = 0; i < n; ++i)
+  {
+    if (std::find(pinned.begin(), pinned.end(), i) == pinned.end())
+    {
+      free.push_back(i);
+    }
+  }
+  Eigen::MatrixXd reduced(free.size(), free.size());
+  Eigen::VectorXd rb(free.size());
+  for (std::size_t a = 0; a < free.size(); ++a)
+  {
+    rb(a) = b(free[a]);
+    for (std::size_t c = 0; c < free.size(); ++c)
+    {
+      reduced(a, c) = dense(free[a], free[c]);
+    }
+  }
+  const Eigen::VectorXd expected = reduced.ldlt().solve(rb);
+  for (SparseFactorization factorization :
+    { SparseFactorization::Simplicial, SparseFactorization::Supernodal })
+  {
+    SparseCholeskySolver solver;
+    solver.SetFactorization(factorization);
+    solver.SetPinned(pinned);
+    ASSERT_TRUE(solver.Factorize(A, shift).Ok());
+    const Eigen::VectorXd x = solver.Solve(b).col(0);
+    for (int p : pinned)
+    {
+      EXPECT_EQ(x(p), 0.0);
+    }
+    for (std::size_t a = 0; a < free.size(); ++a)
+    {
+      EXPECT_NEAR(x(free[a]), expected(a), 1e-12);
+    }
+    // Without the shift the matrix with its empty diagonal entries is not positive definite.
+    EXPECT_FALSE(solver.Factorize(A).Ok());
   }
 }
