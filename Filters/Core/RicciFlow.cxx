@@ -613,11 +613,11 @@ void FlowSolver::AssembleHessian(Eigen::SparseMatrix<double>& H, bool project) c
 {
   // The faces' entries are summed per edge and per vertex first, then given
   // as one triplet each: a third of the six per face, which setFromTriplets
-  // had to sort and sum (measured 5 -> 2 ms per assembly on amoeba_annulus'
-  // 14k faces). Entry (a, b) of a face is that of its edge opposite the
-  // third corner; an edge keeps its own entry even where another edge joins
-  // the same two vertices (the intrinsic triangulation may have such), and
-  // setFromTriplets sums the two.
+  // had to sort and sum (perf: a third of each assembly on amoeba_annulus'
+  // 14k faces; its stage 1 0.125 -> 0.115-0.125 s). Entry (a, b) of a face
+  // is that of its edge opposite the third corner; an edge keeps its own
+  // entry even where another edge joins the same two vertices (the intrinsic
+  // triangulation may have such), and setFromTriplets sums the two.
   const int nf = this->T.NumberOfFaces();
   std::vector<double> edgeValue(static_cast<size_t>(this->NE), 0.0);
   std::vector<int> edgeRow(static_cast<size_t>(this->NE), -1), edgeColumn(edgeRow);
