@@ -452,6 +452,18 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   double lambda = 1e-3;
   int accepted = 0;
   std::vector<Eigen::Triplet<double>>& triplets = workspace.Triplets;
+  // The Gauss-Newton matrix has the same pattern at every step of the pass
+  // (every face pair enters, zero or not), so the first step's triplets fix
+  // it and where each entry goes; later steps add their products straight
+  // into those places, in the triplets' order (the sums setFromTriplets
+  // would form, bit for bit), instead of listing and sorting ~15 triplets
+  // per face again.
+  Eigen::SparseMatrix<double> H;
+  std::vector<int> slots; // triplet k -> its entry in H's values
+  std::vector<int> diagonalSlots;
+  std::vector<double> offDiagonalValues; // H's values without the diagonal terms
+  bool patternKnown = false;
+  std::size_t entry = 0; // the next triplet's number in this step
   // Accepted steps in a row that lowered sum r^2 by less than StalledStepDecrease.
   int stalledSteps = 0;
   for (int step = 0; step < maximumSteps && current > 0.0 && stalledSteps < StalledSteps; ++step)
@@ -465,7 +477,15 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
       tangent.row(k).normalize();
     }
     triplets.clear();
-    triplets.reserve(static_cast<std::size_t>(m) * 21 + static_cast<std::size_t>(unknowns));
+    if (!patternKnown)
+    {
+      triplets.reserve(static_cast<std::size_t>(m) * 21 + static_cast<std::size_t>(unknowns));
+    }
+    else
+    {
+      std::fill(offDiagonalValues.begin(), offDiagonalValues.end(), 0.0);
+    }
+    entry = 0;
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
     Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(unknowns);
     // One residual row g (on the unknowns index) into J^T J (lower triangle) and -J^T r.
@@ -479,7 +499,18 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
         {
           if (index[a] > index[b])
           {
-            triplets.emplace_back(index[a], index[b], g[a] * g[b]);
+            if (patternKnown)
+            {
+              if (entry < slots.size())
+              {
+                offDiagonalValues[static_cast<std::size_t>(slots[entry])] += g[a] * g[b];
+              }
+              ++entry;
+            }
+            else
+            {
+              triplets.emplace_back(index[a], index[b], g[a] * g[b]);
+            }
           }
         }
       }
@@ -586,7 +617,42 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
       const int after = exteriorLoop[(i + 1) % exteriorLoop.size()];
       gaps(k) = std::min((UV.row(k) - UV.row(before)).norm(), (UV.row(k) - UV.row(after)).norm());
     }
-    const std::size_t offDiagonal = triplets.size();
+    if (!patternKnown)
+    {
+      // The pattern: the off-diagonal triplets and the diagonal.
+      std::vector<Eigen::Triplet<double>> pattern(triplets);
+      for (int i = 0; i < unknowns; ++i)
+      {
+        pattern.emplace_back(i, i, 0.0);
+      }
+      H.resize(unknowns, unknowns);
+      H.setFromTriplets(pattern.begin(), pattern.end());
+      H.makeCompressed();
+      auto slotOf = [&H](int row, int column)
+      {
+        const int* first = H.innerIndexPtr() + H.outerIndexPtr()[column];
+        const int* last = H.innerIndexPtr() + H.outerIndexPtr()[column + 1];
+        return static_cast<int>(std::lower_bound(first, last, row) - H.innerIndexPtr());
+      };
+      slots.resize(triplets.size());
+      offDiagonalValues.assign(static_cast<std::size_t>(H.nonZeros()), 0.0);
+      for (std::size_t k = 0; k < triplets.size(); ++k)
+      {
+        slots[k] = slotOf(triplets[k].row(), triplets[k].col());
+        offDiagonalValues[static_cast<std::size_t>(slots[k])] += triplets[k].value();
+      }
+      diagonalSlots.resize(static_cast<std::size_t>(unknowns));
+      for (int i = 0; i < unknowns; ++i)
+      {
+        diagonalSlots[static_cast<std::size_t>(i)] = slotOf(i, i);
+      }
+      patternKnown = true;
+      entry = triplets.size();
+    }
+    if (entry != slots.size())
+    {
+      break; // cannot happen (the pattern is fixed for the pass); end it rather than misassemble
+    }
     std::vector<double> hold(static_cast<std::size_t>(nv), 1.0);
     // Folds are held back only on an embedding: with inverted faces the held
     // steps untangle less (amoeba_annulus ended with 2 inverted faces instead
@@ -600,14 +666,12 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     bool improved = false;
     for (int attempt = 0; attempt < 12 && !improved; ++attempt)
     {
-      triplets.resize(offDiagonal);
+      std::copy(offDiagonalValues.begin(), offDiagonalValues.end(), H.valuePtr());
       for (int i = 0; i < unknowns; ++i)
       {
-        triplets.emplace_back(
-          i, i, diagonal(i) + lambda * (diagonal(i) + holeDiagonal(i)) + 1e-12 * scale);
+        H.valuePtr()[diagonalSlots[static_cast<std::size_t>(i)]] =
+          diagonal(i) + lambda * (diagonal(i) + holeDiagonal(i)) + 1e-12 * scale;
       }
-      Eigen::SparseMatrix<double> H(unknowns, unknowns);
-      H.setFromTriplets(triplets.begin(), triplets.end());
       if (!solver.Factorize(H).Ok())
       {
         lambda *= 4.0;
