@@ -25,6 +25,33 @@ double CornerAngle(const Vector& p, const Vector& q, const Vector& r)
   }
   return std::acos(std::clamp(a.dot(b) / (na * nb), -1.0, 1.0));
 }
+
+/// Sum over the corners of face f of |2-D angle - 3-D angle| (radians);
+/// p its 3-D corners, q its 2-D ones (any common scale).
+double FaceAngleError(const Eigen::Vector3d p[3], const Eigen::Vector2d q[3])
+{
+  double error = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    const double a3 = CornerAngle(p[c], p[(c + 1) % 3], p[(c + 2) % 3]);
+    const double a2 = CornerAngle(q[c], q[(c + 1) % 3], q[(c + 2) % 3]);
+    error += std::abs(a2 - a3);
+  }
+  return error;
+}
+
+/// The corners of face f: 3-D (zero-padded from 2-D input) and scaled 2-D.
+void FaceCorners(const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F,
+  Eigen::Index f, double scale, Eigen::Vector3d p[3], Eigen::Vector2d q[3])
+{
+  const Eigen::Index dimension = std::min<Eigen::Index>(V.cols(), 3);
+  for (int c = 0; c < 3; ++c)
+  {
+    p[c] = Eigen::Vector3d::Zero();
+    p[c].head(dimension) = V.row(F(f, c)).head(dimension).transpose();
+    q[c] = scale * UV.row(F(f, c)).head<2>().transpose();
+  }
+}
 } // namespace
 
 void ComputeAreaRatioStatistics(const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV,
@@ -73,25 +100,14 @@ void ComputeDistortion(const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV,
   const double total3d = FaceAreas(V, F).sum();
   const double total2d = std::abs(SignedFaceAreas2D(UV, F).sum());
   const double scale = total2d > 0.0 ? std::sqrt(total3d / total2d) : 1.0;
-  const Eigen::Index dimension = std::min<Eigen::Index>(V.cols(), 3);
   double angleError = 0.0, conformal = 0.0;
   Eigen::Index regular = 0;
   for (Eigen::Index f = 0; f < m; ++f)
   {
     Eigen::Vector3d p[3];
     Eigen::Vector2d q[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      p[c] = Eigen::Vector3d::Zero();
-      p[c].head(dimension) = V.row(F(f, c)).head(dimension).transpose();
-      q[c] = scale * UV.row(F(f, c)).head<2>().transpose();
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      const double a3 = CornerAngle(p[c], p[(c + 1) % 3], p[(c + 2) % 3]);
-      const double a2 = CornerAngle(q[c], q[(c + 1) % 3], q[(c + 2) % 3]);
-      angleError += std::abs(a2 - a3);
-    }
+    FaceCorners(V, UV, F, f, scale, p, q);
+    angleError += FaceAngleError(p, q);
     // Local orthonormal frame of the 3-D triangle: e1 along p1 - p0.
     const Eigen::Vector3d d1 = p[1] - p[0], d2 = p[2] - p[0];
     const Eigen::Vector3d normal = d1.cross(d2);
@@ -120,6 +136,21 @@ void ComputeDistortion(const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV,
   statistics->MeanAngleErrorDegrees = angleError / (3.0 * static_cast<double>(m)) * 180.0 / Pi;
   statistics->MeanConformalDistortion =
     regular > 0 ? conformal / static_cast<double>(regular) : 1.0;
+}
+
+double MeanAngleErrorDegrees(
+  const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F)
+{
+  const Eigen::Index m = F.rows();
+  double angleError = 0.0;
+  for (Eigen::Index f = 0; f < m; ++f)
+  {
+    Eigen::Vector3d p[3];
+    Eigen::Vector2d q[3];
+    FaceCorners(V, UV, F, f, 1.0, p, q);
+    angleError += FaceAngleError(p, q);
+  }
+  return m > 0 ? angleError / (3.0 * static_cast<double>(m)) * 180.0 / Pi : 0.0;
 }
 
 } // namespace omtparam

@@ -57,6 +57,13 @@ struct DistortionStatistics
 void ComputeDistortion(const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV,
   const Eigen::MatrixXi& F, DistortionStatistics* statistics);
 
+/// DistortionStatistics::MeanAngleErrorDegrees alone (the angles do not
+/// depend on the map's scale), for a caller that compares two maps by it
+/// and needs none of the rest.
+///   V  #V by 2 or 3, UV  #V by 2, F  #F by 3
+double MeanAngleErrorDegrees(
+  const Eigen::MatrixXd& V, const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F);
+
 } // namespace omtparam
 
 #endif

@@ -1894,11 +1894,8 @@ Status ComputeCircleDomainMap(const TriangleMesh& mesh,
           mesh.V, mesh.F, LoopVertexFlags(static_cast<int>(X.rows()), boundaryLoops), harmonic)
           .Ok())
     {
-      DistortionStatistics flow, replaced;
-      ComputeDistortion(mesh.V, X, mesh.F, &flow);
-      ComputeDistortion(mesh.V, harmonic, mesh.F, &replaced);
       if (countInverted(harmonic) <= countInverted(X) &&
-        replaced.MeanAngleErrorDegrees < flow.MeanAngleErrorDegrees)
+        MeanAngleErrorDegrees(mesh.V, harmonic, mesh.F) < MeanAngleErrorDegrees(mesh.V, X, mesh.F))
       {
         X.swap(harmonic);
         result->HarmonicInterior = true;

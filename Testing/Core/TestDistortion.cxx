@@ -44,6 +44,30 @@ TEST(Distortion, SimilarityShearAndInversion)
   EXPECT_GT(d.Area.InvertedFaces, 0);
   EXPECT_EQ(d.Area.InvertedFaces, (d.SigmaMin.array() < 0.0).count());
 }
+// The mean angle error alone is that of the full statistics, on a shear and
+// on a folded map, and does not depend on the map's scale or rotation.
+TEST(Distortion, MeanAngleErrorAloneMatchesTheStatistics)
+{
+  const TriangleMesh disk = synthetic::MakeDisk(6);
+  const Eigen::MatrixXd V = disk.V;
+  Eigen::MatrixXd sheared = V.leftCols(2);
+  sheared.col(0) += 0.7 * sheared.col(1);
+  Eigen::MatrixXd folded = V.leftCols(2);
+  folded.row(0) << 0.9, 0.0;
+  for (const Eigen::MatrixXd& map : { sheared, folded })
+  {
+    DistortionStatistics d;
+    ComputeDistortion(V, map, disk.F, &d);
+    const double alone = MeanAngleErrorDegrees(V, map, disk.F);
+    EXPECT_GT(alone, 1.0);
+    EXPECT_NEAR(alone, d.MeanAngleErrorDegrees, 1e-9 * d.MeanAngleErrorDegrees);
+    Eigen::Matrix2d R;
+    R << 0.0, -5.0, 5.0, 0.0;
+    EXPECT_NEAR(MeanAngleErrorDegrees(V, map * R.transpose(), disk.F), alone, 1e-9 * alone);
+  }
+  EXPECT_NEAR(MeanAngleErrorDegrees(V, V.leftCols(2), disk.F), 0.0, 1e-6);
+}
+
 TEST(Distortion, LoopTurningAnglesSeeCornersAndSpikes)
 {
   // A square turns by 90 degrees at each corner and not at the midpoints of its sides.
