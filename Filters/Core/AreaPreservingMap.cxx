@@ -457,10 +457,10 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   // it and where each entry goes; later steps add their products straight
   // into those places, in the triplets' order (the sums setFromTriplets
   // would form, bit for bit), instead of listing and sorting ~15 triplets
-  // per face again.
+  // per face again. The diagonal, rewritten per damping attempt, is the first
+  // entry of each column of the lower triangle.
   Eigen::SparseMatrix<double> H;
-  std::vector<int> slots; // triplet k -> its entry in H's values
-  std::vector<int> diagonalSlots;
+  std::vector<int> slots;                // off-diagonal triplet k -> its entry in H's values
   std::vector<double> offDiagonalValues; // H's values without the diagonal terms
   bool patternKnown = false;
   std::size_t entry = 0; // the next triplet's number in this step
@@ -620,13 +620,13 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     if (!patternKnown)
     {
       // The pattern: the off-diagonal triplets and the diagonal.
-      std::vector<Eigen::Triplet<double>> pattern(triplets);
+      const std::size_t offDiagonal = triplets.size();
       for (int i = 0; i < unknowns; ++i)
       {
-        pattern.emplace_back(i, i, 0.0);
+        triplets.emplace_back(i, i, 0.0);
       }
       H.resize(unknowns, unknowns);
-      H.setFromTriplets(pattern.begin(), pattern.end());
+      H.setFromTriplets(triplets.begin(), triplets.end());
       H.makeCompressed();
       auto slotOf = [&H](int row, int column)
       {
@@ -634,20 +634,15 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
         const int* last = H.innerIndexPtr() + H.outerIndexPtr()[column + 1];
         return static_cast<int>(std::lower_bound(first, last, row) - H.innerIndexPtr());
       };
-      slots.resize(triplets.size());
+      slots.resize(offDiagonal);
       offDiagonalValues.assign(static_cast<std::size_t>(H.nonZeros()), 0.0);
-      for (std::size_t k = 0; k < triplets.size(); ++k)
+      for (std::size_t k = 0; k < offDiagonal; ++k)
       {
         slots[k] = slotOf(triplets[k].row(), triplets[k].col());
         offDiagonalValues[static_cast<std::size_t>(slots[k])] += triplets[k].value();
       }
-      diagonalSlots.resize(static_cast<std::size_t>(unknowns));
-      for (int i = 0; i < unknowns; ++i)
-      {
-        diagonalSlots[static_cast<std::size_t>(i)] = slotOf(i, i);
-      }
       patternKnown = true;
-      entry = triplets.size();
+      entry = offDiagonal;
     }
     if (entry != slots.size())
     {
@@ -669,7 +664,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
       std::copy(offDiagonalValues.begin(), offDiagonalValues.end(), H.valuePtr());
       for (int i = 0; i < unknowns; ++i)
       {
-        H.valuePtr()[diagonalSlots[static_cast<std::size_t>(i)]] =
+        H.valuePtr()[H.outerIndexPtr()[i]] =
           diagonal(i) + lambda * (diagonal(i) + holeDiagonal(i)) + 1e-12 * scale;
       }
       if (!solver.Factorize(H).Ok())
