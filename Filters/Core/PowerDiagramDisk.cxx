@@ -444,8 +444,13 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
   // |w| is many orders of magnitude above it (sites 1e-11 apart, |w| ~ 0.1).
   auto weightDifference = [W, WL](int a, int b) { return (W[a] - W[b]) + (WL[a] - WL[b]); };
 
-  PowerDiagramWorkspace local;
-  PowerDiagramWorkspace::Buffers& scratch = (workspace != nullptr ? *workspace : local).Get();
+  std::unique_ptr<PowerDiagramWorkspace> local;
+  if (workspace == nullptr)
+  {
+    local = std::make_unique<PowerDiagramWorkspace>();
+    workspace = local.get();
+  }
+  PowerDiagramWorkspace::Buffers& scratch = workspace->Get();
   std::vector<int>& visibleSites = scratch.VisibleSites;
   visibleSites.clear();
   visibleSites.reserve(rt.number_of_vertices());
