@@ -294,12 +294,184 @@ void BucketSort(std::vector<T>& items, int range, const Key& key, const Less& le
   items.swap(sorted);
 }
 
+/// Outcome of FlipToRegularTriangulation.
+enum class FlipOutcome
+{
+  Regular, // every edge is locally regular: the regular triangulation
+  Hidden,  // a site lies above the lower hull: it has no power cell
+  Stalled  // a non-regular edge remains that no flip can remove
+};
+
+/// Lawson flips of a triangulation of all the sites to the regular
+/// triangulation of the weights W (CGAL's convention, rounded weights: the
+/// combinatorics CGAL would compute). Each flip of a non-regular edge lowers
+/// the lifted surface, so the flips end; an edge whose quadrilateral is not
+/// convex cannot be flipped, and is tried again after the others. A
+/// reflex corner of such an edge with only three neighbours whose lifted
+/// point lies strictly above their plane lies above the lower hull (the hull
+/// is below every triangle of lifted sites), so that site is hidden. Where
+/// every edge is locally regular the lifted surface is convex: the
+/// triangulation is the regular one. The predicates are exact (the
+/// filtered power test of the diagram, Epick's orientation).
+///   X, Y, W  the sites' coordinates and weights
+///   triangles, neighbours  the triangulation (counter-clockwise; neighbour
+///         k across the side opposite corner k, -1 on the hull), flipped in place
+///   stack, stalled  scratch
+FlipOutcome FlipToRegularTriangulation(const double* X, const double* Y, const double* W,
+  std::vector<std::array<int, 3>>& triangles, std::vector<std::array<int, 3>>& neighbours,
+  std::vector<std::pair<int, int>>& stack, std::vector<std::pair<int, int>>& stalled)
+{
+  const auto orientation = Epick().orientation_2_object();
+  auto orient = [&](int a, int b, int c)
+  {
+    return static_cast<int>(
+      orientation(BarePoint(X[a], Y[a]), BarePoint(X[b], Y[b]), BarePoint(X[c], Y[c])));
+  };
+  // Side of t of the power circle of the counter-clockwise a, b, c: +1 where
+  // t's lifted point lies below their plane (the edge is not regular).
+  auto powerSide = [&](int a, int b, int c, int t)
+  {
+    const double p[3] = { X[a], Y[a], W[a] }, q[3] = { X[b], Y[b], W[b] },
+                 r[3] = { X[c], Y[c], W[c] }, u[3] = { X[t], Y[t], W[t] };
+    return PowerSideOfOrientedPowerCircle(p, q, r, u, true);
+  };
+  // Whether corner `reflex` of the non-convex quadrilateral has only the
+  // three neighbours other, across and first (its star: the two triangles of
+  // the edge and the one both reach across their sides at it), and lies
+  // strictly above their plane.
+  auto hiddenCorner =
+    [&](int reflex, int t, int sideOfT, int u, int sideOfU, int first, int across, int other)
+  {
+    const int w = neighbours[static_cast<std::size_t>(t)][static_cast<std::size_t>(sideOfT)];
+    if (w < 0 || w != neighbours[static_cast<std::size_t>(u)][static_cast<std::size_t>(sideOfU)])
+    {
+      return false;
+    }
+    const int turn = orient(first, across, other);
+    if (turn == 0)
+    {
+      return false;
+    }
+    return (turn > 0 ? powerSide(first, across, other, reflex)
+                     : powerSide(first, other, across, reflex)) < 0;
+  };
+  const std::size_t numberOfTriangles = triangles.size();
+  stack.clear();
+  stalled.clear();
+  for (std::size_t t = 0; t < numberOfTriangles; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (neighbours[t][static_cast<std::size_t>(k)] > static_cast<int>(t))
+      {
+        stack.emplace_back(static_cast<int>(t), k);
+      }
+    }
+  }
+  // Flips at most: a guard against a cycle, which exact predicates rule out.
+  const std::size_t flipLimit = 64 * numberOfTriangles + 1024;
+  std::size_t flips = 0;
+  std::size_t flipsAtLastRound = 0;
+  while (true)
+  {
+    while (!stack.empty())
+    {
+      const auto [t, k] = stack.back();
+      stack.pop_back();
+      std::array<int, 3>& T = triangles[static_cast<std::size_t>(t)];
+      std::array<int, 3>& NT = neighbours[static_cast<std::size_t>(t)];
+      const int u = NT[static_cast<std::size_t>(k)];
+      if (u < 0)
+      {
+        continue;
+      }
+      std::array<int, 3>& U = triangles[static_cast<std::size_t>(u)];
+      std::array<int, 3>& NU = neighbours[static_cast<std::size_t>(u)];
+      const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      int j = 0;
+      while (j < 3 && NU[static_cast<std::size_t>(j)] != t)
+      {
+        ++j;
+      }
+      if (j == 3)
+      {
+        return FlipOutcome::Stalled; // not a triangulation: cannot happen
+      }
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      // t = (a, b, c), u = (d, c, b): the edge bc between them.
+      const int a = T[static_cast<std::size_t>(k)], b = T[static_cast<std::size_t>(k1)],
+                c = T[static_cast<std::size_t>(k2)], d = U[static_cast<std::size_t>(j)];
+      if (powerSide(a, b, c, d) <= 0)
+      {
+        continue; // locally regular (or a tie: either diagonal)
+      }
+      const bool convexAtB = orient(a, b, d) > 0, convexAtC = orient(a, d, c) > 0;
+      if (!convexAtB || !convexAtC)
+      {
+        // b's star: t, u and the triangle across ab (t) and bd (u).
+        if ((!convexAtB && hiddenCorner(b, t, k2, u, j1, a, d, c)) ||
+          (!convexAtC && hiddenCorner(c, t, k1, u, j2, a, b, d)))
+        {
+          return FlipOutcome::Hidden;
+        }
+        stalled.emplace_back(t, k);
+        continue;
+      }
+      if (++flips > flipLimit)
+      {
+        return FlipOutcome::Stalled;
+      }
+      // The diagonal ad: t = (a, b, d), u = (a, d, c).
+      const int acrossCA = NT[static_cast<std::size_t>(k1)],
+                acrossAB = NT[static_cast<std::size_t>(k2)],
+                acrossBD = NU[static_cast<std::size_t>(j1)],
+                acrossDC = NU[static_cast<std::size_t>(j2)];
+      T = { a, b, d };
+      NT = { acrossBD, u, acrossAB };
+      U = { a, d, c };
+      NU = { acrossDC, acrossCA, t };
+      auto repoint = [&](int triangle, int from, int to)
+      {
+        if (triangle >= 0)
+        {
+          for (int& m : neighbours[static_cast<std::size_t>(triangle)])
+          {
+            if (m == from)
+            {
+              m = to;
+              return;
+            }
+          }
+        }
+      };
+      repoint(acrossBD, u, t);
+      repoint(acrossCA, t, u);
+      stack.emplace_back(t, 0);
+      stack.emplace_back(t, 2);
+      stack.emplace_back(u, 0);
+      stack.emplace_back(u, 1);
+    }
+    if (stalled.empty())
+    {
+      return FlipOutcome::Regular;
+    }
+    if (flips == flipsAtLastRound)
+    {
+      return FlipOutcome::Stalled; // a whole round without a flip
+    }
+    flipsAtLastRound = flips;
+    stack.swap(stalled);
+    stalled.clear();
+  }
+}
+
 } // namespace
 
 struct PowerDiagramWorkspace::Buffers
 {
   std::vector<int> VisibleSites;
-  std::vector<std::array<int, 3>> Faces, SortedFaces;
+  std::vector<std::array<int, 3>> Faces, SortedFaces, Neighbours, SortedNeighbours;
+  std::vector<std::pair<int, int>> FlipStack, Stalled;
   std::vector<PowerEdge> Edges, SortedEdges;
   std::vector<int> FaceOrder, SortedFaceOrder, FaceRank;
   std::vector<int> BucketStart, BucketNext;
@@ -362,7 +534,8 @@ std::vector<int> PowerDiagramInsertionOrder(const Eigen::MatrixXd& sites)
 
 Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
   const Eigen::VectorXd& weightCorrections, DiskPowerDiagram* diagram, int numberOfThreads,
-  bool stopAtEmptyCell, const std::vector<int>* insertionOrder, PowerDiagramWorkspace* workspace)
+  bool stopAtEmptyCell, const std::vector<int>* insertionOrder, PowerDiagramWorkspace* workspace,
+  const DiskPowerDiagram* start)
 {
   if (diagram == nullptr)
   {
@@ -414,27 +587,6 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
     return Status::Success();
   }
 
-  // 1. Regular triangulation, inserted in spatial order, each site located
-  // from the face of the last one inserted (as CGAL's range insertion does).
-  std::vector<int> sortedHere;
-  if (insertionOrder == nullptr)
-  {
-    sortedHere = PowerDiagramInsertionOrder(sites);
-    insertionOrder = &sortedHere;
-  }
-  RegularTriangulation rt;
-  RegularTriangulation::Face_handle hint;
-  for (const int i : *insertionOrder)
-  {
-    const RegularTriangulation::Vertex_handle v =
-      rt.insert(WeightedPoint(BarePoint(sites(i, 0), sites(i, 1)), weights(i)), hint);
-    if (v != RegularTriangulation::Vertex_handle()) // null: the site is hidden
-    {
-      v->info() = i;
-      hint = v->face();
-    }
-  }
-
   const double* X = sites.data();
   const double* Y = sites.data() + n;
   const double* W = weights.data();
@@ -452,11 +604,138 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
   }
   PowerDiagramWorkspace::Buffers& scratch = workspace->Get();
   std::vector<int>& visibleSites = scratch.VisibleSites;
+  std::vector<std::array<int, 3>>& faces = scratch.Faces;
+  std::vector<std::array<int, 3>>& neighbours = scratch.Neighbours;
+  std::vector<PowerEdge>& edges = scratch.Edges;
   visibleSites.clear();
-  visibleSites.reserve(rt.number_of_vertices());
-  for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v)
+  faces.clear();
+  neighbours.clear();
+  edges.clear();
+  diagram->Triangles.resize(0, 3);
+  diagram->TriangleNeighbours.resize(0, 3);
+  diagram->FlippedFromStart = false;
+
+  // 1. The regular triangulation: its faces (counter-clockwise) and their
+  // neighbours (across the side opposite each corner, -1 on the hull).
+  // a. Flipped from the start diagram's, where it has one of every site.
+  if (start != nullptr && start != diagram && start->NumberOfHiddenSites == 0 &&
+    start->CellAreas.size() == n && start->Triangles.rows() > 0 && start->Triangles.cols() == 3 &&
+    start->TriangleNeighbours.rows() == start->Triangles.rows() &&
+    start->TriangleNeighbours.cols() == 3)
   {
-    visibleSites.push_back(v->info());
+    const Eigen::Index numberOfTriangles = start->Triangles.rows();
+    faces.resize(static_cast<std::size_t>(numberOfTriangles));
+    neighbours.resize(static_cast<std::size_t>(numberOfTriangles));
+    // A triangulation of these sites (else it is not used): indices in
+    // range, every site a corner, every triangle counter-clockwise.
+    std::vector<char>& corner = scratch.Crossed;
+    corner.assign(static_cast<std::size_t>(n), 0);
+    const auto orientation = Epick().orientation_2_object();
+    bool usable = true;
+    for (Eigen::Index t = 0; t < numberOfTriangles && usable; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int v = start->Triangles(t, k), m = start->TriangleNeighbours(t, k);
+        usable = usable && v >= 0 && v < n && m >= -1 && m < numberOfTriangles;
+        faces[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)] = v;
+        neighbours[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)] = m;
+      }
+      if (usable)
+      {
+        const std::array<int, 3>& f = faces[static_cast<std::size_t>(t)];
+        for (int v : f)
+        {
+          corner[static_cast<std::size_t>(v)] = 1;
+        }
+        usable = orientation(BarePoint(X[f[0]], Y[f[0]]), BarePoint(X[f[1]], Y[f[1]]),
+                   BarePoint(X[f[2]], Y[f[2]])) == CGAL::LEFT_TURN;
+      }
+    }
+    usable = usable && std::all_of(corner.begin(), corner.end(), [](char c) { return c != 0; });
+    // Neighbours that see each other, and as many triangles as a
+    // triangulated disk of all n sites with that many hull sides has.
+    Eigen::Index hullSides = 0;
+    for (std::size_t t = 0; usable && t < faces.size(); ++t)
+    {
+      for (const int m : neighbours[t])
+      {
+        hullSides += m < 0 ? 1 : 0;
+        const std::array<int, 3>& back = neighbours[static_cast<std::size_t>(std::max(m, 0))];
+        usable = usable &&
+          (m < 0 || std::find(back.begin(), back.end(), static_cast<int>(t)) != back.end());
+      }
+    }
+    usable = usable && numberOfTriangles == 2 * n - 2 - hullSides;
+    const FlipOutcome outcome = usable
+      ? FlipToRegularTriangulation(X, Y, W, faces, neighbours, scratch.FlipStack, scratch.Stalled)
+      : FlipOutcome::Stalled;
+    if (outcome == FlipOutcome::Hidden && stopAtEmptyCell)
+    {
+      diagram->NumberOfHiddenSites = 1;
+      diagram->Complete = false;
+      return Status::Success();
+    }
+    if (outcome == FlipOutcome::Regular)
+    {
+      diagram->FlippedFromStart = true;
+      visibleSites.resize(static_cast<std::size_t>(n));
+      std::iota(visibleSites.begin(), visibleSites.end(), 0);
+    }
+    else
+    {
+      faces.clear();
+      neighbours.clear();
+    }
+  }
+  // b. Otherwise CGAL's, inserted in spatial order, each site located from
+  // the face of the last one inserted (as CGAL's range insertion does).
+  int dimension = 2;
+  if (!diagram->FlippedFromStart)
+  {
+    std::vector<int> sortedHere;
+    if (insertionOrder == nullptr)
+    {
+      sortedHere = PowerDiagramInsertionOrder(sites);
+      insertionOrder = &sortedHere;
+    }
+    RegularTriangulation rt;
+    RegularTriangulation::Face_handle hint;
+    for (const int i : *insertionOrder)
+    {
+      const RegularTriangulation::Vertex_handle v =
+        rt.insert(WeightedPoint(BarePoint(sites(i, 0), sites(i, 1)), weights(i)), hint);
+      if (v != RegularTriangulation::Vertex_handle()) // null: the site is hidden
+      {
+        v->info() = i;
+        hint = v->face();
+      }
+    }
+    visibleSites.reserve(rt.number_of_vertices());
+    for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v)
+    {
+      visibleSites.push_back(v->info());
+    }
+    dimension = rt.dimension();
+    if (dimension == 2)
+    {
+      for (auto f = rt.all_faces_begin(); f != rt.all_faces_end(); ++f)
+      {
+        f->info() = -1;
+      }
+      faces.reserve(rt.number_of_faces());
+      for (auto f = rt.finite_faces_begin(); f != rt.finite_faces_end(); ++f)
+      {
+        f->info() = static_cast<int>(faces.size());
+        faces.push_back({ f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info() });
+      }
+      neighbours.reserve(faces.size());
+      for (auto f = rt.finite_faces_begin(); f != rt.finite_faces_end(); ++f)
+      {
+        neighbours.push_back(
+          { f->neighbor(0)->info(), f->neighbor(1)->info(), f->neighbor(2)->info() });
+      }
+    }
   }
   diagram->NumberOfHiddenSites =
     static_cast<int>(n - static_cast<Eigen::Index>(visibleSites.size()));
@@ -466,43 +745,35 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
     return Status::Success();
   }
 
-  // 2. Faces and their power centres; power edges between visible sites.
-  std::vector<std::array<int, 3>>& faces = scratch.Faces;
-  std::vector<PowerEdge>& edges = scratch.Edges;
-  faces.clear();
-  edges.clear();
-  if (rt.dimension() == 2)
+  // 2. Power edges between visible sites, one per side of the faces.
+  if (dimension == 2)
   {
-    for (auto f = rt.all_faces_begin(); f != rt.all_faces_end(); ++f)
-    {
-      f->info() = -1;
-    }
-    faces.reserve(rt.number_of_faces());
-    for (auto f = rt.finite_faces_begin(); f != rt.finite_faces_end(); ++f)
-    {
-      f->info() = static_cast<int>(faces.size());
-      faces.push_back({ f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info() });
-    }
     edges.reserve(faces.size() * 3 / 2 + visibleSites.size());
-    for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e)
+    for (std::size_t f = 0; f < faces.size(); ++f)
     {
-      const auto f = e->first;
-      const int k = e->second;
-      PowerEdge edge;
-      // f lies to the left of vertex(ccw(k)) -> vertex(cw(k)).
-      edge.A = f->vertex(RegularTriangulation::ccw(k))->info();
-      edge.B = f->vertex(RegularTriangulation::cw(k))->info();
-      edge.LeftFace = rt.is_infinite(f) ? -1 : f->info();
-      const auto g = f->neighbor(k);
-      edge.RightFace = rt.is_infinite(g) ? -1 : g->info();
-      edges.push_back(edge);
+      for (int k = 0; k < 3; ++k)
+      {
+        const int g = neighbours[f][static_cast<std::size_t>(k)];
+        if (g < 0 || g > static_cast<int>(f))
+        {
+          // f lies to the left of corner k + 1 -> corner k + 2.
+          PowerEdge edge;
+          edge.A = faces[f][static_cast<std::size_t>((k + 1) % 3)];
+          edge.B = faces[f][static_cast<std::size_t>((k + 2) % 3)];
+          edge.LeftFace = static_cast<int>(f);
+          edge.RightFace = g;
+          edges.push_back(edge);
+        }
+      }
     }
     // Canonical order. CGAL's storage order of faces and edges follows the
     // insertion history, which depends on heap addresses, and the cell
     // integrals sum over the edges in this order: without sorting, two solves
     // of the same problem in one process (or two processes whose heaps differ)
     // gave maps 5e-10 apart. Faces start at their smallest site (orientation
-    // kept) and are sorted; edges run from the smaller site to the larger.
+    // kept, and their neighbours turned with them) and are sorted; edges run
+    // from the smaller site to the larger. The flipped triangulation, in
+    // another order, gives the same diagram.
     std::vector<int>& faceOrder = scratch.FaceOrder;
     faceOrder.resize(faces.size());
     for (std::size_t f = 0; f < faces.size(); ++f)
@@ -510,6 +781,7 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
       std::array<int, 3>& t = faces[f];
       const int smallest = static_cast<int>(std::min_element(t.begin(), t.end()) - t.begin());
       std::rotate(t.begin(), t.begin() + smallest, t.end());
+      std::rotate(neighbours[f].begin(), neighbours[f].begin() + smallest, neighbours[f].end());
       faceOrder[f] = static_cast<int>(f);
     }
     BucketSort(
@@ -519,19 +791,27 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
       scratch.BucketNext, scratch.SortedFaceOrder);
     std::vector<int>& faceRank = scratch.FaceRank;
     std::vector<std::array<int, 3>>& sortedFaces = scratch.SortedFaces;
+    std::vector<std::array<int, 3>>& sortedNeighbours = scratch.SortedNeighbours;
     faceRank.resize(faces.size());
     sortedFaces.resize(faces.size());
+    sortedNeighbours.resize(faces.size());
     for (std::size_t r = 0; r < faceOrder.size(); ++r)
     {
       faceRank[static_cast<std::size_t>(faceOrder[r])] = static_cast<int>(r);
       sortedFaces[r] = faces[static_cast<std::size_t>(faceOrder[r])];
     }
+    auto rank = [&faceRank](int f) { return f >= 0 ? faceRank[static_cast<std::size_t>(f)] : -1; };
+    for (std::size_t r = 0; r < faceOrder.size(); ++r)
+    {
+      const std::array<int, 3>& m = neighbours[static_cast<std::size_t>(faceOrder[r])];
+      sortedNeighbours[r] = { rank(m[0]), rank(m[1]), rank(m[2]) };
+    }
     faces.swap(sortedFaces);
+    neighbours.swap(sortedNeighbours);
     for (PowerEdge& edge : edges)
     {
-      edge.LeftFace = edge.LeftFace >= 0 ? faceRank[static_cast<std::size_t>(edge.LeftFace)] : -1;
-      edge.RightFace =
-        edge.RightFace >= 0 ? faceRank[static_cast<std::size_t>(edge.RightFace)] : -1;
+      edge.LeftFace = rank(edge.LeftFace);
+      edge.RightFace = rank(edge.RightFace);
       if (edge.A > edge.B)
       {
         std::swap(edge.A, edge.B);
@@ -542,8 +822,20 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
       edges, static_cast<int>(n), [](const PowerEdge& edge) { return edge.A; },
       [](const PowerEdge& a, const PowerEdge& b) { return a.A != b.A ? a.A < b.A : a.B < b.B; },
       scratch.BucketStart, scratch.BucketNext, scratch.SortedEdges);
+    const Eigen::Index numberOfTriangles = static_cast<Eigen::Index>(faces.size());
+    diagram->Triangles.resize(numberOfTriangles, 3);
+    diagram->TriangleNeighbours.resize(numberOfTriangles, 3);
+    for (Eigen::Index t = 0; t < numberOfTriangles; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        diagram->Triangles(t, k) = faces[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)];
+        diagram->TriangleNeighbours(t, k) =
+          neighbours[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)];
+      }
+    }
   }
-  else if (rt.dimension() == 1)
+  else if (dimension == 1)
   {
     // Collinear visible sites: consecutive ones along the line share a full line.
     const int first = visibleSites[0];

@@ -76,7 +76,19 @@ struct DiskPowerDiagram
   /// End points of each shared power edge inside the disk: (x0, y0, x1, y1).
   ///   #E by 4
   Eigen::MatrixXd EdgeEndpoints;
-  /// Number of sites hidden in the regular triangulation (empty power cells in the whole plane).
+  /// The regular triangulation (the diagram's dual) where it is two-dimensional:
+  /// its finite triangles, counter-clockwise, each from its smallest site, in
+  /// lexicographic order; empty otherwise and where the computation stopped.
+  ///   #T by 3 site indices
+  Eigen::MatrixXi Triangles;
+  /// The triangle across the side opposite each corner of a triangle (-1: the convex hull).
+  ///   #T by 3
+  Eigen::MatrixXi TriangleNeighbours;
+  /// Whether the triangulation was flipped from a start diagram's rather than built by CGAL.
+  bool FlippedFromStart = false;
+  /// Number of sites hidden in the regular triangulation (empty power cells
+  /// in the whole plane); where the computation stopped at a hidden site
+  /// found by the flips from a start diagram, 1.
   int NumberOfHiddenSites = 0;
   /// False when the computation stopped at an empty cell (stopAtEmptyCell):
   /// then only NumberOfHiddenSites holds, and every area is 0.
@@ -107,10 +119,19 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
 ///         caller that computes many diagrams of the same sites; null: sorted
 ///         here; anything but a permutation of the sites is InvalidParameter
 ///   workspace  scratch memory reused between calls; null: allocated here
+///   start  a diagram of the same sites for other weights, with no hidden
+///         site (the OMT's last accepted one), or null: its triangulation is
+///         flipped to these weights (Lawson flips, exact predicates) instead of
+///         inserting every site into a new one. A hidden site the flips find
+///         stops a stopAtEmptyCell computation there; where they stall (a
+///         non-regular edge that no flip can remove), or find a hidden site
+///         otherwise, the triangulation is built anew. Either way it is the
+///         regular triangulation of the weights (ties of four sites on one
+///         power circle aside, which give zero-length power edges)
 Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::VectorXd& weights,
   const Eigen::VectorXd& weightCorrections, DiskPowerDiagram* diagram, int numberOfThreads = 0,
   bool stopAtEmptyCell = false, const std::vector<int>* insertionOrder = nullptr,
-  PowerDiagramWorkspace* workspace = nullptr);
+  PowerDiagramWorkspace* workspace = nullptr, const DiskPowerDiagram* start = nullptr);
 
 /// The order in which ComputeDiskPowerDiagram inserts the sites into the
 /// regular triangulation: CGAL's spatial sort (Hilbert order) of the points,

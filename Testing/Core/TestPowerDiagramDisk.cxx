@@ -554,3 +554,159 @@ TEST(PowerDiagramDisk, ReusedWorkspaceGivesTheSameDiagrams)
   EXPECT_EQ(reused.Edges.rows(), 3);
   EXPECT_GE(compared, 5); // the full diagrams, at least, were compared
 }
+
+namespace
+{
+/// Whether two diagrams are the same, bit for bit: triangulation, cells, edges.
+void ExpectSameDiagram(const DiskPowerDiagram& expected, const DiskPowerDiagram& actual)
+{
+  EXPECT_EQ(expected.Complete, actual.Complete);
+  EXPECT_EQ(expected.NumberOfHiddenSites, actual.NumberOfHiddenSites);
+  ASSERT_EQ(expected.Triangles.rows(), actual.Triangles.rows());
+  EXPECT_TRUE(expected.Triangles == actual.Triangles);
+  EXPECT_TRUE(expected.TriangleNeighbours == actual.TriangleNeighbours);
+  EXPECT_TRUE(expected.CellAreas == actual.CellAreas);
+  EXPECT_TRUE(expected.CellCentroids == actual.CellCentroids);
+  EXPECT_TRUE(expected.ArcAngles == actual.ArcAngles);
+  ASSERT_EQ(expected.Edges.rows(), actual.Edges.rows());
+  EXPECT_TRUE(expected.Edges == actual.Edges);
+  EXPECT_TRUE(expected.EdgeLengths == actual.EdgeLengths);
+}
+} // namespace
+
+TEST(PowerDiagramDisk, FlippedFromAStartDiagramGivesTheSameDiagram)
+{
+  // Diagrams of 2,000 sites (400 of them on the unit circle, as the OMT's
+  // exterior loop) whose weights move by 1e-8 to 1e-2 from a start diagram:
+  // the start's triangulation flipped to the new weights gives the diagram
+  // CGAL builds anew, bit for bit. Large moves hide sites; a stopping
+  // computation then stops as CGAL's does, a full one falls back to CGAL.
+  const int n = 2000, onCircle = 400;
+  Eigen::MatrixXd sites = RandomSitesInDisk(n, 0.98, 5);
+  for (int i = 0; i < onCircle; ++i)
+  {
+    const double angle = 2.0 * Pi * (i + 0.3 * std::sin(7.0 * i)) / onCircle;
+    sites(i, 0) = std::cos(angle);
+    sites(i, 1) = std::sin(angle);
+  }
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  std::mt19937 generator(8);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  Eigen::VectorXd startWeights(n);
+  for (int i = 0; i < n; ++i)
+  {
+    startWeights(i) = 1e-6 * uniform(generator);
+  }
+  DiskPowerDiagram start;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, startWeights, zero, &start).Ok());
+  ASSERT_EQ(start.NumberOfHiddenSites, 0);
+  ASSERT_EQ(start.Triangles.cols(), 3);
+  // Euler: 2n - 2 - (sites on the hull) triangles.
+  EXPECT_EQ(start.Triangles.rows(), 2 * n - 2 - onCircle);
+  EXPECT_FALSE(start.FlippedFromStart);
+  omtparam::PowerDiagramWorkspace workspace;
+  int flipped = 0, hidden = 0;
+  int changed = 0; // flipped diagrams whose triangulation is not the start's
+  for (const double scale : { 1e-8, 1e-7, 1e-6, 3e-6, 1e-5, 1e-3, 1e-2 })
+  {
+    Eigen::VectorXd weights(n);
+    for (int i = 0; i < n; ++i)
+    {
+      weights(i) = startWeights(i) + scale * uniform(generator);
+    }
+    for (const bool stop : { false, true })
+    {
+      DiskPowerDiagram fresh, fromStart;
+      ASSERT_TRUE(ComputeDiskPowerDiagram(sites, weights, zero, &fresh, 0, stop).Ok());
+      ASSERT_TRUE(ComputeDiskPowerDiagram(
+        sites, weights, zero, &fromStart, 0, stop, nullptr, &workspace, &start)
+                    .Ok());
+      EXPECT_FALSE(fresh.FlippedFromStart);
+      if (fresh.NumberOfHiddenSites > 0)
+      {
+        ++hidden;
+        // Stopped at the first hidden site the flips find, or CGAL's answer.
+        EXPECT_FALSE(fromStart.FlippedFromStart);
+        if (stop)
+        {
+          EXPECT_FALSE(fromStart.Complete);
+          EXPECT_GE(fromStart.NumberOfHiddenSites, 1);
+          EXPECT_EQ(fromStart.CellAreas.sum(), 0.0);
+          continue;
+        }
+      }
+      else
+      {
+        flipped += fromStart.FlippedFromStart ? 1 : 0;
+        changed += fromStart.FlippedFromStart && !(fresh.Triangles == start.Triangles) ? 1 : 0;
+        EXPECT_TRUE(fromStart.FlippedFromStart) << "scale " << scale;
+      }
+      ExpectSameDiagram(fresh, fromStart);
+    }
+  }
+  EXPECT_GE(flipped, 8); // the flips ran where no site is hidden
+  EXPECT_GE(changed, 4); // and changed the triangulation
+  EXPECT_GE(hidden, 2);  // the large moves hid sites
+}
+
+TEST(PowerDiagramDisk, FlipsFindAHiddenSite)
+{
+  // One site whose weight drops far below its neighbours' has no power cell.
+  // From the Voronoi diagram the flips take its star down to three triangles
+  // and find it above their plane: a stopping computation stops there, a full
+  // one gives CGAL's diagram with the site hidden.
+  const int n = 300;
+  const Eigen::MatrixXd sites = RandomSitesInDisk(n, 0.95, 17);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  DiskPowerDiagram start;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, zero, zero, &start).Ok());
+  Eigen::VectorXd weights = zero;
+  weights(123) = -0.5;
+  DiskPowerDiagram fresh, stopped, full;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, weights, zero, &fresh).Ok());
+  ASSERT_EQ(fresh.NumberOfHiddenSites, 1);
+  EXPECT_EQ(fresh.CellAreas(123), 0.0);
+  ASSERT_TRUE(
+    ComputeDiskPowerDiagram(sites, weights, zero, &stopped, 0, true, nullptr, nullptr, &start)
+      .Ok());
+  EXPECT_FALSE(stopped.Complete);
+  EXPECT_EQ(stopped.NumberOfHiddenSites, 1);
+  ASSERT_TRUE(
+    ComputeDiskPowerDiagram(sites, weights, zero, &full, 0, false, nullptr, nullptr, &start).Ok());
+  EXPECT_FALSE(full.FlippedFromStart);
+  ExpectSameDiagram(fresh, full);
+}
+
+TEST(PowerDiagramDisk, AStartOfOtherSitesIsNotUsed)
+{
+  // A start diagram that is not a triangulation of these sites (other
+  // positions, indices out of range, a site missing) is ignored, not
+  // followed: the diagram is CGAL's.
+  const int n = 500;
+  const Eigen::MatrixXd sites = RandomSitesInDisk(n, 0.95, 3);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  DiskPowerDiagram expected, other;
+  ASSERT_TRUE(ComputeDiskPowerDiagram(sites, zero, zero, &expected).Ok());
+  ASSERT_TRUE(ComputeDiskPowerDiagram(RandomSitesInDisk(n, 0.95, 4), zero, zero, &other).Ok());
+  DiskPowerDiagram outOfRange = expected, missingSite = expected;
+  outOfRange.Triangles(7, 1) = n;
+  outOfRange.TriangleNeighbours(9, 2) = static_cast<int>(expected.Triangles.rows());
+  missingSite.Triangles = expected.Triangles.topRows(expected.Triangles.rows() / 2);
+  missingSite.TriangleNeighbours =
+    missingSite.TriangleNeighbours.topRows(expected.Triangles.rows() / 2);
+  missingSite.TriangleNeighbours = missingSite.TriangleNeighbours.unaryExpr(
+    [&](int m) { return m < expected.Triangles.rows() / 2 ? m : -1; });
+  for (const DiskPowerDiagram* start : { &other, &outOfRange, &missingSite })
+  {
+    DiskPowerDiagram diagram;
+    ASSERT_TRUE(
+      ComputeDiskPowerDiagram(sites, zero, zero, &diagram, 0, false, nullptr, nullptr, start).Ok());
+    EXPECT_FALSE(diagram.FlippedFromStart);
+    ExpectSameDiagram(expected, diagram);
+  }
+  // The diagram itself as its start: not read while it is overwritten.
+  DiskPowerDiagram self = expected;
+  ASSERT_TRUE(
+    ComputeDiskPowerDiagram(sites, zero, zero, &self, 0, false, nullptr, nullptr, &self).Ok());
+  ExpectSameDiagram(expected, self);
+}
