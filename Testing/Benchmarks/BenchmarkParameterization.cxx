@@ -11,6 +11,8 @@
 // distortion figures of Distortion.h and the roundness of every loop in stage
 // 1; with --figures it draws, per mesh, the histograms of the per-face area
 // ratio of every method (a VTK chart, PNG; needs a display: xvfb-run -a).
+// Every method's seconds are the median of its repeated runs (up to 5, while
+// they take under 2 s in all: MedianOfTimedRuns), ours and CGAL's alike.
 //
 // Scaling: --scaling MESH refines MESH by Loop subdivision (levels of
 // --levels, each x4 faces) and runs the pipeline on each level in its own
@@ -189,6 +191,32 @@ double Since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// Timed runs of a method on a mesh: repeated while its runs so far took
+/// less than TimedRunsSeconds in all, at most MaximumTimedRuns, and the
+/// median taken. A single run of a small mesh (colon_splenic: ~0.03 s) is
+/// mostly the process's first touch of its code and memory, and varies by
+/// 10-20 % from run to run; a 100k-face mesh runs once.
+constexpr double TimedRunsSeconds = 2.0;
+constexpr int MaximumTimedRuns = 5;
+
+/// The median seconds of `first` (the first run's) and the repetitions of
+/// `run` (which returns its seconds), by the rule above; `runs` their number.
+template <typename Run>
+double MedianOfTimedRuns(double first, const Run& run, int* runs)
+{
+  std::vector<double> seconds{ first };
+  double total = first;
+  while (total < TimedRunsSeconds && static_cast<int>(seconds.size()) < MaximumTimedRuns)
+  {
+    seconds.push_back(run());
+    total += seconds.back();
+  }
+  *runs = static_cast<int>(seconds.size());
+  std::sort(seconds.begin(), seconds.end());
+  const std::size_t middle = seconds.size() / 2;
+  return seconds.size() % 2 == 1 ? seconds[middle] : 0.5 * (seconds[middle - 1] + seconds[middle]);
+}
+
 std::string Fixed(double value, int digits)
 {
   char buffer[64];
@@ -351,8 +379,13 @@ bool RunPipeline(const vtkParameterizationInput& prepared, const Options& option
     ours->Note = "stage 1 failed: " + status.Message;
     return false;
   }
-  ComputeDistortion(mesh.V, flow.UV, mesh.F, &conformal->Distortion);
-  conformal->HasStatistics = true;
+  // The conformal row's statistics are the benchmark's, not the pipeline's:
+  // computed after the clock stops.
+  auto conformalStatistics = [&]()
+  {
+    ComputeDistortion(mesh.V, flow.UV, mesh.F, &conformal->Distortion);
+    conformal->HasStatistics = true;
+  };
   // As vtkOMTAreaPreserving: the sites from ComputeTransportStart.
   TransportStart startMap;
   {
@@ -362,6 +395,7 @@ bool RunPipeline(const vtkParameterizationInput& prepared, const Options& option
     if (!status.Ok())
     {
       ours->Seconds = Since(start);
+      conformalStatistics();
       ours->Note = "transport start failed: " + status.Message;
       return false;
     }
@@ -384,6 +418,7 @@ bool RunPipeline(const vtkParameterizationInput& prepared, const Options& option
   status = ComputeAreaPreservingMap(mesh, startUV, loops, flow.ExteriorLoop, holeCenters, holeRadii,
     Eigen::VectorXd(), {}, omtOptions, &map, options.RefinementSteps == 0, options.RefinementSteps);
   ours->Seconds = Since(start);
+  conformalStatistics();
   phases->Stage2 = map.Seconds;
   phases->Stage2Solver = map.SolverSeconds;
   phases->Stage2Newton = map.Iterations;
@@ -554,7 +589,27 @@ std::vector<Row> RunMesh(const fs::path& path, const Options& options, std::stri
   ours.Loops = conformal.Loops = static_cast<int>(loops.size());
   // A failed stage leaves its note in `ours`; CGAL still runs on the mesh.
   Eigen::MatrixXd UV;
-  RunPipeline(prepared, options, &conformal, &ours, &phases, &UV);
+  if (RunPipeline(prepared, options, &conformal, &ours, &phases, &UV))
+  {
+    int runs = 1;
+    const double first = ours.Seconds;
+    ours.Seconds = MedianOfTimedRuns(
+      first,
+      [&]()
+      {
+        Row repeatedConformal, repeated;
+        Phases repeatedPhases;
+        Eigen::MatrixXd repeatedUV;
+        RunPipeline(prepared, options, &repeatedConformal, &repeated, &repeatedPhases, &repeatedUV);
+        return repeated.Seconds;
+      },
+      &runs);
+    if (runs > 1)
+    {
+      ours.Note +=
+        "; median of " + std::to_string(runs) + " runs (first " + Fixed(first, 3) + " s)";
+    }
+  }
   rows.push_back(ours);
   if (conformal.HasStatistics)
   {
@@ -568,12 +623,30 @@ std::vector<Row> RunMesh(const fs::path& path, const Options& options, std::stri
     using Iterative = SMP::Iterative_authalic_parameterizer_3<CgalMesh, CircularBorder>;
     const std::string holes = loops.size() > 1 ? ", holes free" : "";
     const std::size_t first = rows.size();
-    rows.push_back(
-      RunCgal<Conformal>(mesh, loops[0], "CGAL Discrete_conformal_map", options.CgalIterations));
-    rows.push_back(
-      RunCgal<Discrete>(mesh, loops[0], "CGAL Discrete_authalic", options.CgalIterations));
-    rows.push_back(
-      RunCgal<Iterative>(mesh, loops[0], "CGAL Iterative_authalic", options.CgalIterations));
+    // Each CGAL method timed as ours (MedianOfTimedRuns); its map is the same every run.
+    auto timed = [&](auto run)
+    {
+      Row row = run();
+      int runs = 1;
+      row.Seconds = MedianOfTimedRuns(
+        row.Seconds, [&]() { return run().Seconds; }, &runs);
+      return row;
+    };
+    rows.push_back(timed(
+      [&]()
+      {
+        return RunCgal<Conformal>(
+          mesh, loops[0], "CGAL Discrete_conformal_map", options.CgalIterations);
+      }));
+    rows.push_back(timed(
+      [&]() {
+        return RunCgal<Discrete>(mesh, loops[0], "CGAL Discrete_authalic", options.CgalIterations);
+      }));
+    rows.push_back(timed(
+      [&]() {
+        return RunCgal<Iterative>(
+          mesh, loops[0], "CGAL Iterative_authalic", options.CgalIterations);
+      }));
     rows.back().Method += " (" + std::to_string(options.CgalIterations) + " it.)";
     for (std::size_t r = first; r < rows.size(); ++r)
     {
