@@ -243,7 +243,7 @@ std::string Format(const Row& row)
 {
   std::ostringstream s;
   s << "| " << row.Mesh << " | " << row.Faces << " | " << row.Loops << " | " << row.Method << " | "
-    << row.Stage1 << " | " << row.Stage2 << " | " << Fixed(row.Seconds, 2) << " | ";
+    << row.Stage1 << " | " << row.Stage2 << " | " << Fixed(row.Seconds, row.Seconds < 1.0 ? 3 : 2) << " | ";
   if (row.HasStatistics)
   {
     const AreaRatioStatistics& a = row.Distortion.Area;
