@@ -691,11 +691,12 @@ TEST(PowerDiagramDisk, AStartOfOtherSitesIsNotUsed)
   DiskPowerDiagram outOfRange = expected, missingSite = expected;
   outOfRange.Triangles(7, 1) = n;
   outOfRange.TriangleNeighbours(9, 2) = static_cast<int>(expected.Triangles.rows());
-  missingSite.Triangles = expected.Triangles.topRows(expected.Triangles.rows() / 2);
-  missingSite.TriangleNeighbours =
-    missingSite.TriangleNeighbours.topRows(expected.Triangles.rows() / 2);
-  missingSite.TriangleNeighbours = missingSite.TriangleNeighbours.unaryExpr(
-    [&](int m) { return m < expected.Triangles.rows() / 2 ? m : -1; });
+  // Half the triangles: every site may still be a corner, but the count of
+  // a triangulated disk does not hold.
+  const Eigen::Index half = expected.Triangles.rows() / 2;
+  missingSite.Triangles = expected.Triangles.topRows(half);
+  missingSite.TriangleNeighbours = expected.TriangleNeighbours.topRows(half).unaryExpr(
+    [half](int m) { return m < half ? m : -1; });
   for (const DiskPowerDiagram* start : { &other, &outOfRange, &missingSite })
   {
     DiskPowerDiagram diagram;
