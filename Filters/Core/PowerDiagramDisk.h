@@ -78,7 +78,8 @@ struct DiskPowerDiagram
   Eigen::MatrixXd EdgeEndpoints;
   /// The regular triangulation (the diagram's dual) where it is two-dimensional:
   /// its finite triangles, counter-clockwise, each from its smallest site, in
-  /// lexicographic order; empty otherwise and where the computation stopped.
+  /// lexicographic order; empty otherwise and where the computation stopped at
+  /// a hidden site.
   ///   #T by 3 site indices
   Eigen::MatrixXi Triangles;
   /// The triangle across the side opposite each corner of a triangle (-1: the convex hull).
