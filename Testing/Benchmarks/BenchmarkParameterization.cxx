@@ -191,6 +191,14 @@ double Since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// The median of `values` (the mean of the middle two for an even count).
+double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
 /// Timed runs of a method on a mesh: repeated while its runs so far took
 /// less than TimedRunsSeconds in all, at most MaximumTimedRuns, and the
 /// median taken. A single run of a small mesh (colon_splenic: ~0.03 s) is
@@ -212,9 +220,7 @@ double MedianOfTimedRuns(double first, const Run& run, int* runs)
     total += seconds.back();
   }
   *runs = static_cast<int>(seconds.size());
-  std::sort(seconds.begin(), seconds.end());
-  const std::size_t middle = seconds.size() / 2;
-  return seconds.size() % 2 == 1 ? seconds[middle] : 0.5 * (seconds[middle - 1] + seconds[middle]);
+  return Median(seconds);
 }
 
 std::string Fixed(double value, int digits)
@@ -243,7 +249,8 @@ std::string Format(const Row& row)
 {
   std::ostringstream s;
   s << "| " << row.Mesh << " | " << row.Faces << " | " << row.Loops << " | " << row.Method << " | "
-    << row.Stage1 << " | " << row.Stage2 << " | " << Fixed(row.Seconds, row.Seconds < 1.0 ? 3 : 2) << " | ";
+    << row.Stage1 << " | " << row.Stage2 << " | " << Fixed(row.Seconds, row.Seconds < 1.0 ? 3 : 2)
+    << " | ";
   if (row.HasStatistics)
   {
     const AreaRatioStatistics& a = row.Distortion.Area;
@@ -1005,13 +1012,7 @@ std::string CompareStageTwo(const fs::path& path, const Options& options)
     seconds[which].push_back(map.Seconds);
     maps[which] = std::move(map);
   }
-  auto median = [](std::vector<double> values)
-  {
-    std::sort(values.begin(), values.end());
-    const std::size_t n = values.size();
-    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-  };
-  const double first = median(seconds[0]), second = median(seconds[1]);
+  const double first = Median(seconds[0]), second = Median(seconds[1]);
   const double apart = (maps[0].UV - maps[1].UV).rowwise().norm().maxCoeff();
   return "| " + name + " | " + std::to_string(mesh.F.rows()) + " | " + Fixed(first, 2) + " | " +
     Fixed(second, 2) + " | " + Fixed(first / second, 2) + " | " + Fixed(maps[0].AreaRatioStd, 4) +
