@@ -465,6 +465,57 @@ FlipOutcome FlipToRegularTriangulation(const double* X, const double* Y, const d
   }
 }
 
+/// Copies the triangulation of `start` into faces and neighbours, and
+/// whether it is one of the n sites at X, Y (else the flips may not start
+/// from it): indices in range, every site a corner, every triangle
+/// counter-clockwise, neighbours that see each other, and as many triangles
+/// as a triangulated disk of all n sites with that many hull sides has.
+///   corner  scratch
+bool CopyTriangulation(const DiskPowerDiagram& start, const double* X, const double* Y, int n,
+  std::vector<std::array<int, 3>>& faces, std::vector<std::array<int, 3>>& neighbours,
+  std::vector<char>& corner)
+{
+  const Eigen::Index numberOfTriangles = start.Triangles.rows();
+  faces.resize(static_cast<std::size_t>(numberOfTriangles));
+  neighbours.resize(static_cast<std::size_t>(numberOfTriangles));
+  corner.assign(static_cast<std::size_t>(n), 0);
+  const auto orientation = Epick().orientation_2_object();
+  bool usable = true;
+  for (Eigen::Index t = 0; t < numberOfTriangles && usable; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int v = start.Triangles(t, k), m = start.TriangleNeighbours(t, k);
+      usable = usable && v >= 0 && v < n && m >= -1 && m < numberOfTriangles;
+      faces[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)] = v;
+      neighbours[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)] = m;
+    }
+    if (usable)
+    {
+      const std::array<int, 3>& f = faces[static_cast<std::size_t>(t)];
+      for (int v : f)
+      {
+        corner[static_cast<std::size_t>(v)] = 1;
+      }
+      usable = orientation(BarePoint(X[f[0]], Y[f[0]]), BarePoint(X[f[1]], Y[f[1]]),
+                 BarePoint(X[f[2]], Y[f[2]])) == CGAL::LEFT_TURN;
+    }
+  }
+  usable = usable && std::all_of(corner.begin(), corner.end(), [](char c) { return c != 0; });
+  Eigen::Index hullSides = 0;
+  for (std::size_t t = 0; usable && t < faces.size(); ++t)
+  {
+    for (const int m : neighbours[t])
+    {
+      hullSides += m < 0 ? 1 : 0;
+      const std::array<int, 3>& back = neighbours[static_cast<std::size_t>(std::max(m, 0))];
+      usable =
+        usable && (m < 0 || std::find(back.begin(), back.end(), static_cast<int>(t)) != back.end());
+    }
+  }
+  return usable && numberOfTriangles == 2 * static_cast<Eigen::Index>(n) - 2 - hullSides;
+}
+
 } // namespace
 
 struct PowerDiagramWorkspace::Buffers
@@ -623,50 +674,8 @@ Status ComputeDiskPowerDiagram(const Eigen::MatrixXd& sites, const Eigen::Vector
     start->TriangleNeighbours.rows() == start->Triangles.rows() &&
     start->TriangleNeighbours.cols() == 3)
   {
-    const Eigen::Index numberOfTriangles = start->Triangles.rows();
-    faces.resize(static_cast<std::size_t>(numberOfTriangles));
-    neighbours.resize(static_cast<std::size_t>(numberOfTriangles));
-    // A triangulation of these sites (else it is not used): indices in
-    // range, every site a corner, every triangle counter-clockwise.
-    std::vector<char>& corner = scratch.Crossed;
-    corner.assign(static_cast<std::size_t>(n), 0);
-    const auto orientation = Epick().orientation_2_object();
-    bool usable = true;
-    for (Eigen::Index t = 0; t < numberOfTriangles && usable; ++t)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const int v = start->Triangles(t, k), m = start->TriangleNeighbours(t, k);
-        usable = usable && v >= 0 && v < n && m >= -1 && m < numberOfTriangles;
-        faces[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)] = v;
-        neighbours[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)] = m;
-      }
-      if (usable)
-      {
-        const std::array<int, 3>& f = faces[static_cast<std::size_t>(t)];
-        for (int v : f)
-        {
-          corner[static_cast<std::size_t>(v)] = 1;
-        }
-        usable = orientation(BarePoint(X[f[0]], Y[f[0]]), BarePoint(X[f[1]], Y[f[1]]),
-                   BarePoint(X[f[2]], Y[f[2]])) == CGAL::LEFT_TURN;
-      }
-    }
-    usable = usable && std::all_of(corner.begin(), corner.end(), [](char c) { return c != 0; });
-    // Neighbours that see each other, and as many triangles as a
-    // triangulated disk of all n sites with that many hull sides has.
-    Eigen::Index hullSides = 0;
-    for (std::size_t t = 0; usable && t < faces.size(); ++t)
-    {
-      for (const int m : neighbours[t])
-      {
-        hullSides += m < 0 ? 1 : 0;
-        const std::array<int, 3>& back = neighbours[static_cast<std::size_t>(std::max(m, 0))];
-        usable = usable &&
-          (m < 0 || std::find(back.begin(), back.end(), static_cast<int>(t)) != back.end());
-      }
-    }
-    usable = usable && numberOfTriangles == 2 * n - 2 - hullSides;
+    const bool usable =
+      CopyTriangulation(*start, X, Y, static_cast<int>(n), faces, neighbours, scratch.Crossed);
     const FlipOutcome outcome = usable
       ? FlipToRegularTriangulation(X, Y, W, faces, neighbours, scratch.FlipStack, scratch.Stalled)
       : FlipOutcome::Stalled;
