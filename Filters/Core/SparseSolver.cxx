@@ -271,6 +271,29 @@ struct SparseCholeskySolver::Internals
   }
 };
 
+namespace
+{
+/// Whether A is compressed and holds only its lower triangle (row >= column in
+/// every column; the rows of a compressed column are sorted, so the first
+/// decides).
+bool IsCompressedLowerTriangle(const Eigen::SparseMatrix<double>& A)
+{
+  if (!A.isCompressed())
+  {
+    return false;
+  }
+  for (Eigen::Index c = 0; c < A.outerSize(); ++c)
+  {
+    const int first = A.outerIndexPtr()[c];
+    if (first < A.outerIndexPtr()[c + 1] && A.innerIndexPtr()[first] < c)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
 SparseCholeskySolver::SparseCholeskySolver()
   : Impl(new Internals)
 {
@@ -303,39 +326,49 @@ Status SparseCholeskySolver::Factorize(const Eigen::SparseMatrix<double>& A, dou
   // reduced indices keep the order of the full ones, so A's sorted rows stay
   // sorted (no triplet sort; it took ~0.25 ms of each factorization of 7,344
   // unknowns). The shift joins the diagonal entry, or is one where A has none.
-  Eigen::SparseMatrix<double> R(m, m);
-  R.reserve(A.nonZeros() + m);
-  for (int cc = 0; cc < m; ++cc)
+  // A compressed lower triangle with nothing pinned and no shift is that
+  // matrix already (the refinement's): it is used as it is, without the copy
+  // (~3 % of colon_splenic's run end to end).
+  const bool reduced = !d.Pinned.empty() || shift != 0.0 || !IsCompressedLowerTriangle(A);
+  Eigen::SparseMatrix<double> copy;
+  if (reduced)
   {
-    R.startVec(cc);
-    bool pastDiagonal = false;
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A, d.Full[static_cast<size_t>(cc)]); it;
-         ++it)
+    copy.resize(m, m);
+    copy.reserve(A.nonZeros() + m);
+    for (int cc = 0; cc < m; ++cc)
     {
-      const int r = d.Reduced[static_cast<size_t>(it.row())];
-      if (r < cc)
+      copy.startVec(cc);
+      bool pastDiagonal = false;
+      for (Eigen::SparseMatrix<double>::InnerIterator it(A, d.Full[static_cast<size_t>(cc)]); it;
+           ++it)
       {
-        continue; // upper triangle, or a pinned row (-1)
+        const int r = d.Reduced[static_cast<size_t>(it.row())];
+        if (r < cc)
+        {
+          continue; // upper triangle, or a pinned row (-1)
+        }
+        if (r > cc && !pastDiagonal && shift != 0.0)
+        {
+          copy.insertBack(cc, cc) = shift;
+        }
+        pastDiagonal = true;
+        copy.insertBack(r, cc) = r == cc ? it.value() + shift : it.value();
       }
-      if (r > cc && !pastDiagonal && shift != 0.0)
+      if (!pastDiagonal && shift != 0.0)
       {
-        R.insertBack(cc, cc) = shift;
+        copy.insertBack(cc, cc) = shift;
       }
-      pastDiagonal = true;
-      R.insertBack(r, cc) = r == cc ? it.value() + shift : it.value();
     }
-    if (!pastDiagonal && shift != 0.0)
-    {
-      R.insertBack(cc, cc) = shift;
-    }
+    copy.finalize();
   }
-  R.finalize();
+  const Eigen::SparseMatrix<double>& R = reduced ? copy : A;
   const bool samePattern = d.Analysed &&
     static_cast<Eigen::Index>(d.InnerIndex.size()) == R.nonZeros() &&
     std::equal(d.OuterIndex.begin(), d.OuterIndex.end(), R.outerIndexPtr()) &&
     std::equal(d.InnerIndex.begin(), d.InnerIndex.end(), R.innerIndexPtr());
   if (!samePattern)
   {
+    const bool previousSupernodal = d.Supernodal;
     d.Supernodal = d.ChooseSupernodal(m);
     if (d.Supernodal)
     {
