@@ -60,7 +60,10 @@ struct SymmetricMinimumDegreeOrdering
 /// runs in halves, supernodally, that no longer buys time below the
 /// threshold (Documentation/AlgorithmNotes-OMT.md). Consecutive unknowns whose
 /// columns have the same pattern (the x and y of one vertex) become one graph
-/// node, so METIS orders a graph half the size and keeps each pair together.
+/// node, so METIS, or AMD, orders a graph half the size and keeps each pair
+/// together. AMD on the refinement's graph of unknowns took 0.68-0.80 ms per
+/// pass of colon_splenic (1,118-1,198 unknowns), about three of its
+/// factorizations; on the graph of vertices it takes a quarter of that.
 struct NestedDissectionOrdering
 {
   using PermutationType = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
@@ -76,31 +79,26 @@ struct NestedDissectionOrdering
   /// colon_descending 1.80 -> 1.71 s, hand_disk 5.77 -> 5.55-5.58 s.
   static constexpr int NestedDissectionThreshold = 50000;
 
-  ///   A  n by n, both triangles of a structurally symmetric matrix
-  ///   permutation  output: position in the new order -> original unknown
-  template <typename MatrixType>
-  void operator()(const MatrixType& A, PermutationType& permutation)
+  /// The graph of supervariables of a symmetric pattern: column j + 1 joins
+  /// j's node when both hold the same rows.
+  struct NodeGraph
   {
-#ifdef OMTPARAM_HAS_METIS
-    if (this->NestedDissection(A, permutation))
-    {
-      return;
-    }
-#endif
-    SymmetricMinimumDegreeOrdering()(A, permutation);
-  }
+    std::vector<int> First;     // first column of each node, and n at the end
+    std::vector<int> Offsets;   // node c's neighbours: Adjacency[Offsets[c], Offsets[c + 1])
+    std::vector<int> Adjacency; // without self loops
 
-#ifdef OMTPARAM_HAS_METIS
+    int Nodes() const { return static_cast<int>(this->First.size()) - 1; }
+  };
+
   template <typename MatrixType>
-  bool NestedDissection(const MatrixType& A, PermutationType& permutation) const
+  static NodeGraph Supervariables(const MatrixType& A)
   {
     const int n = static_cast<int>(A.cols());
-    // Supervariables: column j + 1 joins j's node when both hold the same rows.
+    NodeGraph graph;
     std::vector<int> node(static_cast<std::size_t>(n), 0);
-    std::vector<int> first; // first column of each node
     for (int j = 0; j < n; ++j)
     {
-      const bool same = j > 0 && first.back() == j - 1 &&
+      const bool same = j > 0 && graph.First.back() == j - 1 &&
         A.outerIndexPtr()[j + 1] - A.outerIndexPtr()[j] ==
           A.outerIndexPtr()[j] - A.outerIndexPtr()[j - 1] &&
         std::equal(A.innerIndexPtr() + A.outerIndexPtr()[j],
@@ -108,38 +106,105 @@ struct NestedDissectionOrdering
           A.innerIndexPtr() + A.outerIndexPtr()[j - 1]);
       if (!same)
       {
-        first.push_back(j);
+        graph.First.push_back(j);
       }
-      node[static_cast<std::size_t>(j)] = static_cast<int>(first.size()) - 1;
+      node[static_cast<std::size_t>(j)] = static_cast<int>(graph.First.size()) - 1;
     }
-    idx_t nodes = static_cast<idx_t>(first.size());
-    if (nodes < NestedDissectionThreshold)
-    {
-      return false;
-    }
-    first.push_back(n);
-    // The node graph without self loops (METIS wants none).
-    std::vector<idx_t> offsets(static_cast<std::size_t>(nodes) + 1, 0);
-    std::vector<idx_t> adjacency;
-    adjacency.reserve(static_cast<std::size_t>(A.nonZeros()));
+    const int nodes = static_cast<int>(graph.First.size());
+    graph.First.push_back(n);
+    graph.Offsets.assign(static_cast<std::size_t>(nodes) + 1, 0);
+    graph.Adjacency.reserve(static_cast<std::size_t>(A.nonZeros()));
     std::vector<int> mark(static_cast<std::size_t>(nodes), -1);
-    for (idx_t c = 0; c < nodes; ++c)
+    for (int c = 0; c < nodes; ++c)
     {
-      mark[static_cast<std::size_t>(c)] = static_cast<int>(c);
-      for (int j = first[static_cast<std::size_t>(c)]; j < first[static_cast<std::size_t>(c) + 1];
-           ++j)
+      mark[static_cast<std::size_t>(c)] = c;
+      for (int j = graph.First[static_cast<std::size_t>(c)];
+           j < graph.First[static_cast<std::size_t>(c) + 1]; ++j)
       {
         for (int p = A.outerIndexPtr()[j]; p < A.outerIndexPtr()[j + 1]; ++p)
         {
           const int other = node[static_cast<std::size_t>(A.innerIndexPtr()[p])];
-          if (mark[static_cast<std::size_t>(other)] != static_cast<int>(c))
+          if (mark[static_cast<std::size_t>(other)] != c)
           {
-            mark[static_cast<std::size_t>(other)] = static_cast<int>(c);
-            adjacency.push_back(static_cast<idx_t>(other));
+            mark[static_cast<std::size_t>(other)] = c;
+            graph.Adjacency.push_back(other);
           }
         }
       }
-      offsets[static_cast<std::size_t>(c) + 1] = static_cast<idx_t>(adjacency.size());
+      graph.Offsets[static_cast<std::size_t>(c) + 1] = static_cast<int>(graph.Adjacency.size());
+    }
+    return graph;
+  }
+
+  /// The columns in the order of their nodes (nodeOrder[k]: the node
+  /// eliminated k-th), each node's columns in their own order.
+  static void ExpandNodeOrder(
+    const NodeGraph& graph, const int* nodeOrder, PermutationType& permutation)
+  {
+    permutation.resize(graph.First.back());
+    int position = 0;
+    for (int k = 0; k < graph.Nodes(); ++k)
+    {
+      const std::size_t c = static_cast<std::size_t>(nodeOrder[k]);
+      for (int j = graph.First[c]; j < graph.First[c + 1]; ++j)
+      {
+        permutation.indices()(position++) = j;
+      }
+    }
+  }
+
+  ///   A  n by n, both triangles of a structurally symmetric matrix
+  ///   permutation  output: position in the new order -> original unknown
+  template <typename MatrixType>
+  void operator()(const MatrixType& A, PermutationType& permutation)
+  {
+    const NodeGraph graph = Supervariables(A);
+#ifdef OMTPARAM_HAS_METIS
+    if (graph.Nodes() >= NestedDissectionThreshold && NestedDissection(graph, permutation))
+    {
+      return;
+    }
+#endif
+    // AMD on the node graph (Eigen's wants both triangles and the diagonal).
+    const int nodes = graph.Nodes();
+    Eigen::SparseMatrix<double, Eigen::ColMajor, int> pattern(nodes, nodes);
+    pattern.reserve(static_cast<Eigen::Index>(graph.Adjacency.size()) + nodes);
+    for (int c = 0; c < nodes; ++c)
+    {
+      pattern.startVec(c);
+      std::vector<int> rows(graph.Adjacency.begin() + graph.Offsets[static_cast<std::size_t>(c)],
+        graph.Adjacency.begin() + graph.Offsets[static_cast<std::size_t>(c) + 1]);
+      rows.push_back(c);
+      std::sort(rows.begin(), rows.end());
+      rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+      for (int r : rows)
+      {
+        pattern.insertBack(r, c) = 1.0;
+      }
+    }
+    pattern.finalize();
+    PermutationType nodePermutation;
+    Eigen::internal::minimum_degree_ordering(pattern, nodePermutation);
+    ExpandNodeOrder(graph, nodePermutation.indices().data(), permutation);
+  }
+
+#ifdef OMTPARAM_HAS_METIS
+  static bool NestedDissection(const NodeGraph& graph, PermutationType& permutation)
+  {
+    idx_t nodes = static_cast<idx_t>(graph.Nodes());
+    std::vector<idx_t> offsets(graph.Offsets.begin(), graph.Offsets.end());
+    std::vector<idx_t> adjacency;
+    adjacency.reserve(graph.Adjacency.size());
+    for (std::size_t c = 0; c + 1 < graph.Offsets.size(); ++c)
+    {
+      for (int p = graph.Offsets[c]; p < graph.Offsets[c + 1]; ++p)
+      {
+        if (graph.Adjacency[static_cast<std::size_t>(p)] != static_cast<int>(c))
+        {
+          adjacency.push_back(static_cast<idx_t>(graph.Adjacency[static_cast<std::size_t>(p)]));
+        }
+      }
+      offsets[c + 1] = static_cast<idx_t>(adjacency.size());
     }
     idx_t options[METIS_NOPTIONS];
     METIS_SetDefaultOptions(options);
@@ -157,17 +222,8 @@ struct NestedDissectionOrdering
     {
       return false;
     }
-    // order[k]: the node eliminated k-th; its columns follow in their order.
-    permutation.resize(n);
-    int position = 0;
-    for (idx_t k = 0; k < nodes; ++k)
-    {
-      const std::size_t c = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
-      for (int j = first[c]; j < first[c + 1]; ++j)
-      {
-        permutation.indices()(position++) = j;
-      }
-    }
+    std::vector<int> nodeOrder(order.begin(), order.end());
+    ExpandNodeOrder(graph, nodeOrder.data(), permutation);
     return true;
   }
 #endif

@@ -210,21 +210,35 @@ TEST(SparseCholeskySolver, NestedDissectionSolvesWithLessFill)
   }
 }
 
-// Below 50,000 graph nodes NestedDissection is AMD: the same factor, the same bits.
+// Below 50,000 graph nodes NestedDissection is AMD on the graph of nodes
+// (the x and y of a vertex one node): on a scalar grid that is AMD itself,
+// the same factor and the same bits; in 2 by 2 blocks the same fill here, and
+// the same solution to rounding (the order of the unknowns within ties differs).
 TEST(SparseCholeskySolver, SmallSystemsKeepMinimumDegree)
 {
-  const Eigen::SparseMatrix<double> A = GridMatrix(30, 2, 1e-3); // 900 nodes, 1800 unknowns
-  const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(A.rows(), 0.0, 1.0);
-  for (SparseFactorization factorization :
-    { SparseFactorization::Simplicial, SparseFactorization::Supernodal })
+  for (int block : { 1, 2 })
   {
-    Eigen::Index fillAMD = 0, fillNested = 0;
-    const Eigen::VectorXd xAMD =
-      SolveWith(A, SparseOrdering::MinimumDegree, x0, &fillAMD, factorization);
-    const Eigen::VectorXd xNested =
-      SolveWith(A, SparseOrdering::NestedDissection, x0, &fillNested, factorization);
-    EXPECT_EQ(fillNested, fillAMD);
-    EXPECT_EQ((xAMD - xNested).cwiseAbs().maxCoeff(), 0.0);
+    const Eigen::SparseMatrix<double> A = GridMatrix(30, block, 1e-3); // 900 nodes
+    const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(A.rows(), 0.0, 1.0);
+    for (SparseFactorization factorization :
+      { SparseFactorization::Simplicial, SparseFactorization::Supernodal })
+    {
+      Eigen::Index fillAMD = 0, fillNested = 0;
+      const Eigen::VectorXd xAMD =
+        SolveWith(A, SparseOrdering::MinimumDegree, x0, &fillAMD, factorization);
+      const Eigen::VectorXd xNested =
+        SolveWith(A, SparseOrdering::NestedDissection, x0, &fillNested, factorization);
+      EXPECT_EQ(fillNested, fillAMD) << "block " << block;
+      if (block == 1)
+      {
+        EXPECT_EQ((xAMD - xNested).cwiseAbs().maxCoeff(), 0.0);
+      }
+      else
+      {
+        EXPECT_LT((xAMD - xNested).cwiseAbs().maxCoeff(), 1e-12);
+        EXPECT_LT((xNested - x0).cwiseAbs().maxCoeff(), 1e-10);
+      }
+    }
   }
 }
 
