@@ -42,16 +42,49 @@ struct SymmetricMinimumDegreeOrdering
 {
   using PermutationType = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
 
+  /// An order to return instead of computing one (OrderReuseDrift), set by
+  /// SparseCholeskySolver around an analysis: Eigen's simplicial Cholesky
+  /// constructs its ordering object itself, so the order cannot be handed to
+  /// it otherwise. Per thread, since solvers on other threads analyse at once.
+  static thread_local const PermutationType* Preset;
+
   ///   A  n by n, both triangles of a structurally symmetric matrix
   ///   permutation  output: position in the new order -> original unknown
   template <typename MatrixType>
   void operator()(const MatrixType& A, PermutationType& permutation)
   {
+    if (Preset != nullptr && Preset->size() == A.cols())
+    {
+      permutation = *Preset;
+      return;
+    }
     Eigen::SparseMatrix<typename MatrixType::Scalar, Eigen::ColMajor, int> symmetric =
       A.transpose();
     Eigen::internal::minimum_degree_ordering(symmetric, permutation);
   }
 };
+thread_local const SymmetricMinimumDegreeOrdering::PermutationType*
+  SymmetricMinimumDegreeOrdering::Preset = nullptr;
+
+/// Below OrderReuseUnknowns unknowns, a changed pattern keeps the
+/// minimum-degree order of the last analysis while the entries added and
+/// removed since that order was computed stay within OrderReuseDrift of the
+/// new pattern's entries, and the fill per entry of the matrix stays within
+/// OrderReuseFillGrowth of that of the last order computed afresh (else it is
+/// computed afresh after all). On small systems Eigen's AMD costs more than a
+/// numeric factorization: 0.16-0.40 ms for the 639 unknowns of colon_splenic's
+/// transport and stage 1, ~0.1 ms for the factorization. The transport's
+/// Hessians (the power diagrams' adjacency) change by a few edges per Newton
+/// step once the cells settle, and stage 1's by its Delaunay flips. Measured
+/// 2026-12-22 (medians of 41 runs, three times): colon_splenic 23.8 -> 22.8
+/// ms end to end. Above the limit the fill costs more than the orders save:
+/// brain_fsaverage5_left_disk (9,300 transport unknowns) 0.393 -> 0.405 s,
+/// lion_face_5holes and face_disk (16-17k) 3-5 % slower; amoeba_annulus (7,300)
+/// gained 4 % and colon_caecum (4,800) nothing measurable
+/// (AlgorithmNotes-OMT.md).
+constexpr double OrderReuseDrift = 0.2;
+constexpr double OrderReuseFillGrowth = 0.2;
+constexpr int OrderReuseUnknowns = 5000;
 
 /// Fill-reducing ordering for Eigen's simplicial Cholesky (its Ordering
 /// concept): METIS nested dissection, or AMD without METIS and below
@@ -250,6 +283,11 @@ struct SparseCholeskySolver::Internals
   SparseFactorization Factorization = SparseFactorization::Automatic;
   // Whether the current analysis is supernodal (Factor) or simplicial (an LDLT below).
   bool Supernodal = false;
+  // The minimum-degree order of the last simplicial analysis, and the
+  // entries its patterns have changed by since it was computed afresh.
+  SymmetricMinimumDegreeOrdering::PermutationType LastOrder;
+  Eigen::Index DriftSinceOrder = 0;
+  double FreshOrderFill = 0.0;
   SupernodalCholesky Factor;
   // One simplicial factorization object per ordering (Eigen fixes it at compile time).
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, NestedDissectionOrdering>
@@ -303,9 +341,40 @@ struct SparseCholeskySolver::Internals
       permutation.indices().data(), permutation.indices().data() + permutation.size());
   }
 
+  /// Entries in one of the analysed pattern and the pattern of R (both m by
+  /// m, sorted compressed columns) but not in the other.
+  Eigen::Index PatternDifference(const Eigen::SparseMatrix<double>& R) const
+  {
+    Eigen::Index different = 0;
+    for (Eigen::Index c = 0; c < R.outerSize(); ++c)
+    {
+      const int* a = this->InnerIndex.data() + this->OuterIndex[static_cast<std::size_t>(c)];
+      const int* aEnd = this->InnerIndex.data() + this->OuterIndex[static_cast<std::size_t>(c) + 1];
+      const int* b = R.innerIndexPtr() + R.outerIndexPtr()[c];
+      const int* bEnd = R.innerIndexPtr() + R.outerIndexPtr()[c + 1];
+      while (a != aEnd && b != bEnd)
+      {
+        if (*a == *b)
+        {
+          ++a;
+          ++b;
+        }
+        else
+        {
+          ++different;
+          (*a < *b ? a : b)++;
+        }
+      }
+      different += (aEnd - a) + (bEnd - b);
+    }
+    return different;
+  }
+
   void BuildMaps(Eigen::Index n)
   {
     this->Size = n;
+    this->LastOrder.resize(0);
+    this->DriftSinceOrder = 0;
     this->Reduced.assign(static_cast<size_t>(n), 0);
     for (int p : this->Pinned)
     {
@@ -432,7 +501,38 @@ Status SparseCholeskySolver::Factorize(const Eigen::SparseMatrix<double>& A, dou
     }
     else
     {
+      // A pattern close to the analysed one keeps its minimum-degree order
+      // (OrderReuseDrift); the symbolic analysis is redone either way.
+      const bool comparable = d.Analysed && !previousSupernodal &&
+        d.Ordering == SparseOrdering::MinimumDegree && d.LastOrder.size() == m &&
+        m < OrderReuseUnknowns;
+      const Eigen::Index drift = comparable ? d.DriftSinceOrder + d.PatternDifference(R) : 0;
+      const bool reuseOrder = comparable &&
+        static_cast<double>(drift) <= OrderReuseDrift * static_cast<double>(R.nonZeros());
+      d.DriftSinceOrder = reuseOrder ? drift : 0;
+      SymmetricMinimumDegreeOrdering::Preset = reuseOrder ? &d.LastOrder : nullptr;
       d.WithLDLT([&](auto& ldlt) { ldlt.analyzePattern(R); });
+      SymmetricMinimumDegreeOrdering::Preset = nullptr;
+      if (d.Ordering == SparseOrdering::MinimumDegree)
+      {
+        // Entries of L per entry of R, against those of the last fresh order.
+        auto fill = [&]()
+        {
+          return static_cast<double>(d.MinimumDegreeLDLT.matrixL().nestedExpression().nonZeros()) /
+            static_cast<double>(std::max<Eigen::Index>(1, R.nonZeros()));
+        };
+        if (!reuseOrder)
+        {
+          d.FreshOrderFill = fill();
+        }
+        else if (fill() > (1.0 + OrderReuseFillGrowth) * d.FreshOrderFill)
+        {
+          d.DriftSinceOrder = 0;
+          d.MinimumDegreeLDLT.analyzePattern(R);
+          d.FreshOrderFill = fill();
+        }
+        d.LastOrder = d.MinimumDegreeLDLT.permutationPinv();
+      }
     }
     d.OuterIndex.assign(R.outerIndexPtr(), R.outerIndexPtr() + m + 1);
     d.InnerIndex.assign(R.innerIndexPtr(), R.innerIndexPtr() + R.nonZeros());

@@ -181,6 +181,101 @@ TEST(SparseCholeskySolver, ReusesAnalysisAndFixesGauge)
   EXPECT_EQ(solver.NumberOfAnalyses(), 3);
 }
 
+// A pattern that changes by a few entries per factorization (as the
+// transport's Hessians do from one Newton step to the next) keeps the last
+// minimum-degree order: the solutions are those of a fresh solver to
+// rounding, and some factor differs from a fresh solver's (the order was
+// kept). The fill per entry stays within 1 + OrderReuseFillGrowth (0.2) of
+// that of the last order computed afresh; against a fresh order on each new
+// pattern that allowed up to 1.29 times the fill here, hence the bound of 1.3.
+// A pattern that changes by more than OrderReuseDrift (a fifth of its
+// entries) gets a fresh order: its fill is a fresh solver's exactly.
+TEST(SparseCholeskySolver, NearbyPatternsKeepTheOrder)
+{
+  const int k = 24, n = k * k; // below OrderReuseUnknowns (5,000)
+  std::mt19937 random(7);
+  std::uniform_int_distribution<int> node(0, n - 1);
+  std::vector<std::pair<int, int>> extra;
+  auto laplacian = [&]()
+  {
+    std::vector<Eigen::Triplet<double>> t;
+    Eigen::VectorXd diagonal = Eigen::VectorXd::Constant(n, 1e-3);
+    auto couple = [&](int a, int b, double w)
+    {
+      t.emplace_back(std::max(a, b), std::min(a, b), -w);
+      diagonal(a) += w;
+      diagonal(b) += w;
+    };
+    for (int i = 0; i < k; ++i)
+    {
+      for (int j = 0; j < k; ++j)
+      {
+        const int v = i * k + j;
+        if (j + 1 < k)
+        {
+          couple(v, v + 1, 1.0);
+        }
+        if (i + 1 < k)
+        {
+          couple(v, v + k, 1.0 + 0.01 * j);
+        }
+      }
+    }
+    for (const auto& e : extra)
+    {
+      couple(e.first, e.second, 0.5);
+    }
+    for (int v = 0; v < n; ++v)
+    {
+      t.emplace_back(v, v, diagonal(v));
+    }
+    Eigen::SparseMatrix<double> A(n, n);
+    A.setFromTriplets(t.begin(), t.end());
+    return A;
+  };
+  SparseCholeskySolver kept;
+  kept.SetPinned({ 0 });
+  const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0).array().cos();
+  bool keptDiffers = false;
+  for (int step = 0; step < 12; ++step)
+  {
+    // Steps 1-10 add 3 edges near the diagonal (about 0.2 % of the entries
+    // each); step 11 adds 1,000 random edges (far above the drift).
+    const int added = step == 11 ? 1000 : (step == 0 ? 0 : 3);
+    for (int e = 0; e < added; ++e)
+    {
+      const int a = node(random);
+      const int b = step == 11 ? node(random) : std::min(n - 1, a + k + 1);
+      if (a != b)
+      {
+        extra.emplace_back(a, b);
+      }
+    }
+    const Eigen::SparseMatrix<double> A = laplacian();
+    SparseCholeskySolver fresh;
+    fresh.SetPinned({ 0 });
+    ASSERT_TRUE(kept.Factorize(A).Ok());
+    ASSERT_TRUE(fresh.Factorize(A).Ok());
+    const Eigen::SparseMatrix<double> full(A.selfadjointView<Eigen::Lower>());
+    Eigen::VectorXd x = x0;
+    x(0) = 0.0; // the pinned unknown
+    const Eigen::VectorXd b = full * x;
+    const Eigen::VectorXd fromKept = kept.Solve(b).col(0);
+    const Eigen::VectorXd fromFresh = fresh.Solve(b).col(0);
+    EXPECT_LT((fromKept - fromFresh).cwiseAbs().maxCoeff(), 1e-9) << "step " << step;
+    EXPECT_LE(
+      static_cast<double>(kept.FactorNonZeros()), 1.3 * static_cast<double>(fresh.FactorNonZeros()))
+      << "step " << step;
+    if (step == 0 || step == 11)
+    {
+      EXPECT_EQ(kept.FactorNonZeros(), fresh.FactorNonZeros()) << "step " << step;
+    }
+    keptDiffers = keptDiffers || kept.FactorNonZeros() != fresh.FactorNonZeros();
+  }
+  EXPECT_TRUE(keptDiffers);
+  EXPECT_EQ(kept.NumberOfAnalyses(), 12);
+}
+
 // Both orderings solve the same mesh-like systems to rounding, scalar and in
 // 2 by 2 blocks (where the pairs are ordered as one graph node); with METIS
 // the nested dissection leaves less fill than AMD on this regular 230 x 230
