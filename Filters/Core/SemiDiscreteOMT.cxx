@@ -65,8 +65,12 @@ void AddDoubleDouble(const Eigen::VectorXd& high, const Eigen::VectorXd& low,
   }
 }
 
-/// Below this share of its target a cell counts as compressed (NewtonRightHandSide).
+/// Below this share of its target a cell counts as compressed, above its
+/// inverse as swollen (NewtonRightHandSide).
 constexpr double CompressedCellRatio = 0.05;
+/// While some cell is swollen, the cells above this multiple of their target
+/// aim at the geometric mean (NewtonRightHandSide).
+constexpr double SwollenCellRatio = 2.0;
 
 /// Right-hand side of the Newton system H dh = rhs, given the cell areas and
 /// their targets (both #S); whether it is the plain residual is returned in
@@ -77,29 +81,42 @@ constexpr double CompressedCellRatio = 0.05;
 /// square of the distance its edges move, and that distance is linear in the
 /// heights, so the plain step overshoots it by about nu_i / A_i and the
 /// damping has to shorten the whole step that much; for the square root the
-/// growth is linear. The cells above their targets keep the plain residual,
-/// scaled so that rhs sums to zero as the rows of H do (the pinned cell would
-/// take the difference otherwise). rhs_i has the sign of nu_i - A_i for every
-/// cell, so the step still lowers ||A - nu||.
+/// growth is linear. Likewise, while some cell has more than 1 /
+/// CompressedCellRatio of its target (the cells of vertices whose faces are
+/// slivers in 3-D: colon_splenic starts at 108 times), each cell above
+/// SwollenCellRatio times its target aims at the geometric mean: the plain
+/// step emptied such cells, and the damping halved every step until they
+/// were within a factor 20 (colon_splenic: 10 -> 9 Newton steps, colon_caecum
+/// 12 -> 10, face_alex_3holes 8 -> 7, aphrodite_disk 20 -> 19; the other
+/// real meshes the same). The cells left plain are scaled so that rhs sums to
+/// zero as the rows of H do (the pinned cell would take the difference
+/// otherwise). rhs_i has the sign of nu_i - A_i for every cell, so the step
+/// still lowers ||A - nu||.
 Eigen::VectorXd NewtonRightHandSide(
   const Eigen::VectorXd& areas, const Eigen::VectorXd& targets, bool* plain)
 {
   Eigen::VectorXd rhs = targets - areas;
-  *plain = !((areas.array() / targets.array()).minCoeff() < CompressedCellRatio);
+  const Eigen::ArrayXd ratio = areas.array() / targets.array();
+  const bool compressed = ratio.minCoeff() < CompressedCellRatio;
+  const bool swollen = ratio.maxCoeff() > 1.0 / CompressedCellRatio;
+  *plain = !compressed && !swollen;
   if (*plain)
   {
     return rhs;
   }
+  auto geometricMean = [&](Eigen::Index i)
+  { return 2.0 * (std::sqrt(areas(i) * targets(i)) - areas(i)); };
   double growth = 0.0, shrinkage = 0.0;
   for (Eigen::Index i = 0; i < rhs.size(); ++i)
   {
     if (rhs(i) > 0.0)
     {
-      rhs(i) = 2.0 * (std::sqrt(areas(i) * targets(i)) - areas(i));
+      rhs(i) = compressed ? geometricMean(i) : rhs(i);
       growth += rhs(i);
     }
     else
     {
+      rhs(i) = swollen && ratio(i) > SwollenCellRatio ? geometricMean(i) : rhs(i);
       shrinkage -= rhs(i);
     }
   }

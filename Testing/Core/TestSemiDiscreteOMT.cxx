@@ -232,6 +232,33 @@ TEST(SemiDiscreteOMT, CompressedStartConvergesInFewSteps)
   ExpectConvergence(sites, Eigen::VectorXd::Constant(n, Pi / n), "compressed start", 22);
 }
 
+// The sites of vertices whose 3-D faces are slivers get targets far below
+// their share of the disk, often next to each other (colon_splenic starts
+// with cells up to 108 times their targets). Here 3,000 uniform random sites
+// with equal targets, and next to every 50th a second site a tenth of the
+// mean spacing away, both with a hundredth of the others' target. Aiming the
+// cells above twice their targets at the geometric mean of area and target
+// while some cell is over 20 times its target (NewtonRightHandSide)
+// converges in 8 Newton steps; the plain residual took 11 (with a five
+// hundredth: 9 against 13), its full steps emptying such cells.
+TEST(SemiDiscreteOMT, SwollenStartConvergesInFewSteps)
+{
+  const int n = 3000, pairs = 60;
+  Eigen::MatrixXd sites(n + pairs, 2);
+  sites.topRows(n) = RandomSitesInDisk(n, 11);
+  Eigen::VectorXd targets = Eigen::VectorXd::Ones(n + pairs);
+  for (int k = 0; k < pairs; ++k)
+  {
+    // A site at a tenth of the mean spacing from every 50th one, both small.
+    const int i = 50 * k;
+    sites(n + k, 0) = sites(i, 0) + 0.1 * std::sqrt(Pi / n);
+    sites(n + k, 1) = sites(i, 1);
+    targets(i) = targets(n + k) = 0.01;
+  }
+  targets *= Pi / targets.sum();
+  ExpectConvergence(sites, targets, "swollen start", 9);
+}
+
 // Two trial steps of the damped line search run at once on two threads where
 // the last Newton step needed more than one; the outcome must be that of one
 // trial at a time (NumberOfThreads 1): the same bits, steps and rejections.
