@@ -11,8 +11,9 @@
 // distortion figures of Distortion.h and the roundness of every loop in stage
 // 1; with --figures it draws, per mesh, the histograms of the per-face area
 // ratio of every method (a VTK chart, PNG; needs a display: xvfb-run -a).
-// Every method's seconds are the median of its repeated runs (up to 5, while
-// they take under 2 s in all: MedianOfTimedRuns), ours and CGAL's alike.
+// Every method's seconds are the median of its repeated runs (up to 5, or
+// --timed-runs N, while they take under 2 s in all: MedianOfTimedRuns), ours
+// and CGAL's alike.
 //
 // Scaling: --scaling MESH refines MESH by Loop subdivision (levels of
 // --levels, each x4 faces) and runs the pipeline on each level in its own
@@ -24,6 +25,7 @@
 //                             [--scheme vertex-scaling|circle-packing]
 //                             [--only SUBSTRING] [--no-cgal] [--cgal-iterations N]
 //                             [--refinement-steps N (default 10; 0 = OMT placement alone)]
+//                             [--timed-runs N (default 5)]
 //   BenchmarkParameterization --scaling MESH [--levels 0,1,2,3] [--work DIR] [--markdown FILE]
 //                             [--scheme ...] [--refinement-steps N]
 //   BenchmarkParameterization [FOLDER...] --ordering-comparison [--repeat N] [--only SUBSTRING]
@@ -111,6 +113,8 @@ struct Options
   bool Cgal = true;
   unsigned CgalIterations = 15;
   int RefinementSteps = 10;
+  // Most timed runs per method and mesh (MedianOfTimedRuns).
+  int TimedRuns = 5;
   // Comparison of two stage-2 settings (CompareStageTwo), repeated A B B A.
   Comparison Compare = Comparison::None;
   int ComparisonRepeats = 2;
@@ -200,21 +204,22 @@ double Median(std::vector<double> values)
 }
 
 /// Timed runs of a method on a mesh: repeated while its runs so far took
-/// less than TimedRunsSeconds in all, at most MaximumTimedRuns, and the
-/// median taken. A single run of a small mesh (colon_splenic: ~0.03 s) is
-/// mostly the process's first touch of its code and memory, and varies by
-/// 10-20 % from run to run; a 100k-face mesh runs once.
+/// less than TimedRunsSeconds in all, at most Options::TimedRuns (default 5,
+/// --timed-runs), and the median taken. A single run of a small mesh
+/// (colon_splenic: ~0.03 s) is mostly the process's first touch of its code
+/// and memory, and varies by 10-20 % from run to run; a 100k-face mesh runs
+/// once.
 constexpr double TimedRunsSeconds = 2.0;
-constexpr int MaximumTimedRuns = 5;
 
 /// The median seconds of `first` (the first run's) and the repetitions of
-/// `run` (which returns its seconds), by the rule above; `runs` their number.
+/// `run` (which returns its seconds), by the rule above, at most `maximumRuns`
+/// in all; `runs` their number.
 template <typename Run>
-double MedianOfTimedRuns(double first, const Run& run, int* runs)
+double MedianOfTimedRuns(double first, const Run& run, int maximumRuns, int* runs)
 {
   std::vector<double> seconds{ first };
   double total = first;
-  while (total < TimedRunsSeconds && static_cast<int>(seconds.size()) < MaximumTimedRuns)
+  while (total < TimedRunsSeconds && static_cast<int>(seconds.size()) < maximumRuns)
   {
     seconds.push_back(run());
     total += seconds.back();
@@ -248,9 +253,10 @@ std::string Header()
 std::string Format(const Row& row)
 {
   std::ostringstream s;
+  // Four decimals under 0.1 s: colon_splenic's 0.023 s would round by 2 %.
+  const int digits = row.Seconds < 0.1 ? 4 : (row.Seconds < 1.0 ? 3 : 2);
   s << "| " << row.Mesh << " | " << row.Faces << " | " << row.Loops << " | " << row.Method << " | "
-    << row.Stage1 << " | " << row.Stage2 << " | " << Fixed(row.Seconds, row.Seconds < 1.0 ? 3 : 2)
-    << " | ";
+    << row.Stage1 << " | " << row.Stage2 << " | " << Fixed(row.Seconds, digits) << " | ";
   if (row.HasStatistics)
   {
     const AreaRatioStatistics& a = row.Distortion.Area;
@@ -610,7 +616,7 @@ std::vector<Row> RunMesh(const fs::path& path, const Options& options, std::stri
         RunPipeline(prepared, options, &repeatedConformal, &repeated, &repeatedPhases, &repeatedUV);
         return repeated.Seconds;
       },
-      &runs);
+      options.TimedRuns, &runs);
     if (runs > 1)
     {
       ours.Note +=
@@ -636,7 +642,7 @@ std::vector<Row> RunMesh(const fs::path& path, const Options& options, std::stri
       Row row = run();
       int runs = 1;
       row.Seconds = MedianOfTimedRuns(
-        row.Seconds, [&]() { return run().Seconds; }, &runs);
+        row.Seconds, [&]() { return run().Seconds; }, options.TimedRuns, &runs);
       return row;
     };
     rows.push_back(timed(
@@ -1026,7 +1032,7 @@ int Usage(const char* program)
   std::cerr << "usage: " << program
             << " [FOLDER...] [--markdown FILE] [--figures DIR]"
                " [--scheme vertex-scaling|circle-packing] [--only SUBSTRING] [--no-cgal]"
-               " [--cgal-iterations N] [--refinement-steps N]\n"
+               " [--cgal-iterations N] [--refinement-steps N] [--timed-runs N]\n"
                "       "
             << program
             << " [FOLDER...] --ordering-comparison|--split-comparison [--repeat N]"
@@ -1092,6 +1098,10 @@ int main(int argc, char* argv[])
     else if (arg == "--no-cgal")
     {
       options.Cgal = false;
+    }
+    else if (arg == "--timed-runs" && hasValue)
+    {
+      options.TimedRuns = std::max(1, std::atoi(argv[++i]));
     }
     else if (arg == "--cgal-iterations" && hasValue)
     {
