@@ -202,14 +202,14 @@ struct NestedDissectionOrdering
     const int nodes = graph.Nodes();
     Eigen::SparseMatrix<double, Eigen::ColMajor, int> pattern(nodes, nodes);
     pattern.reserve(static_cast<Eigen::Index>(graph.Adjacency.size()) + nodes);
+    std::vector<int> rows;
     for (int c = 0; c < nodes; ++c)
     {
       pattern.startVec(c);
-      std::vector<int> rows(graph.Adjacency.begin() + graph.Offsets[static_cast<std::size_t>(c)],
+      rows.assign(graph.Adjacency.begin() + graph.Offsets[static_cast<std::size_t>(c)],
         graph.Adjacency.begin() + graph.Offsets[static_cast<std::size_t>(c) + 1]);
-      rows.push_back(c);
+      rows.push_back(c); // distinct from the neighbours: no self loops
       std::sort(rows.begin(), rows.end());
-      rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
       for (int r : rows)
       {
         pattern.insertBack(r, c) = 1.0;
@@ -224,21 +224,10 @@ struct NestedDissectionOrdering
 #ifdef OMTPARAM_HAS_METIS
   static bool NestedDissection(const NodeGraph& graph, PermutationType& permutation)
   {
+    // The node graph has no self loops (METIS wants none).
     idx_t nodes = static_cast<idx_t>(graph.Nodes());
     std::vector<idx_t> offsets(graph.Offsets.begin(), graph.Offsets.end());
-    std::vector<idx_t> adjacency;
-    adjacency.reserve(graph.Adjacency.size());
-    for (std::size_t c = 0; c + 1 < graph.Offsets.size(); ++c)
-    {
-      for (int p = graph.Offsets[c]; p < graph.Offsets[c + 1]; ++p)
-      {
-        if (graph.Adjacency[static_cast<std::size_t>(p)] != static_cast<int>(c))
-        {
-          adjacency.push_back(static_cast<idx_t>(graph.Adjacency[static_cast<std::size_t>(p)]));
-        }
-      }
-      offsets[c + 1] = static_cast<idx_t>(adjacency.size());
-    }
+    std::vector<idx_t> adjacency(graph.Adjacency.begin(), graph.Adjacency.end());
     idx_t options[METIS_NOPTIONS];
     METIS_SetDefaultOptions(options);
     options[METIS_OPTION_NUMBERING] = 0;
