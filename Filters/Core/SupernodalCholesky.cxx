@@ -12,6 +12,21 @@ namespace omtparam
 
 namespace
 {
+/// Relaxed supernodes (SupernodalCholesky::Analyze) below this many unknowns,
+/// of at most RelaxedSupernodeColumns columns and RelaxedSupernodeZeros
+/// explicit zeros. On small systems the factorization's bookkeeping per
+/// supernode outweighs its arithmetic: colon_splenic's refinement (1,118 and
+/// 1,198 unknowns, 454 and 511 supernodes of 2.5 columns on average) spent
+/// 61 % of its numeric factorization outside the dense kernels. Measured
+/// 2026-12-22 (medians of 41 runs, three times, three rounds interleaved):
+/// colon_splenic 22.8 -> 21.9 ms end to end; 4, 6, 16 and 32 columns or 20-50
+/// % zeros were no better. Relaxed at every size, face_disk took 4 % longer
+/// (0.61 -> 0.64 s) and amoeba_annulus 1.5 % (their refinement halves have
+/// 7,000-17,000 unknowns), as triangulated grids did before (15 % more
+/// entries, the numeric factorization 3-7 % and the solves 20-30 % slower).
+constexpr int RelaxedSupernodeUnknowns = 5000;
+constexpr int RelaxedSupernodeColumns = 8;
+constexpr double RelaxedSupernodeZeros = 0.3;
 
 /// Lower pattern of P A P^T by columns, strictly below the diagonal, and its
 /// transpose (the strictly upper pattern by columns, i.e. the rows of the
@@ -203,20 +218,36 @@ void SupernodalCholesky::Analyze(
   }
   // Supernodes: column j joins the one of j - 1 when j is j - 1's parent and
   // L's column j - 1 has the structure of column j plus j itself, so the panel
-  // holds no explicit zeros. (Relaxed supernodes, merged across small
-  // differences in structure as CHOLMOD does, were measured slower on
-  // triangulated grids: 15 % more entries, the numeric factorization 3-7 %
-  // and the solves 20-30 % slower.)
+  // holds no explicit zeros. Below RelaxedSupernodeUnknowns unknowns a chain
+  // also joins across small differences in structure (relaxed supernodes, as
+  // CHOLMOD's): while the supernode has at most RelaxedSupernodeColumns
+  // columns and at most RelaxedSupernodeZeros of its panel's entries are
+  // explicit zeros. Along a chain of the elimination tree each column's
+  // structure lies in the next one's plus that column, so the last column's
+  // structure is the panel's and the zeros stay exactly zero.
   this->FirstColumn.clear();
   this->SupernodeOf.assign(static_cast<std::size_t>(n), 0);
+  const bool relax = n < RelaxedSupernodeUnknowns;
+  double entries = 0.0; // of L in the current supernode's columns
   for (int j = 0; j < n; ++j)
   {
-    const bool join = j > 0 && parent[static_cast<std::size_t>(j) - 1] == j &&
-      counts[static_cast<std::size_t>(j) - 1] == counts[static_cast<std::size_t>(j)] + 1;
+    const bool chain = j > 0 && parent[static_cast<std::size_t>(j) - 1] == j;
+    bool join =
+      chain && counts[static_cast<std::size_t>(j) - 1] == counts[static_cast<std::size_t>(j)] + 1;
+    if (chain && !join && relax)
+    {
+      const double k = j - this->FirstColumn.back() + 1;
+      const double rows = k + counts[static_cast<std::size_t>(j)] - 1;
+      const double panel = k * rows - k * (k - 1) / 2; // the lower trapezoid
+      join = k <= RelaxedSupernodeColumns &&
+        1.0 - (entries + counts[static_cast<std::size_t>(j)]) / panel <= RelaxedSupernodeZeros;
+    }
     if (!join)
     {
       this->FirstColumn.push_back(j);
+      entries = 0.0;
     }
+    entries += counts[static_cast<std::size_t>(j)];
     this->SupernodeOf[static_cast<std::size_t>(j)] = static_cast<int>(this->FirstColumn.size()) - 1;
   }
   const int supernodes = static_cast<int>(this->FirstColumn.size());

@@ -391,8 +391,20 @@ TEST(SparseCholeskySolver, SupernodalMatchesSimplicial)
       }
       EXPECT_EQ(supernodal.NumberOfAnalyses(), 1);
       // The same fill (a postorder of the same ordering), the diagonal stored
-      // as well (Eigen's LDL^T keeps it in D): no explicit zeros.
-      EXPECT_EQ(supernodal.FactorNonZeros(), simplicial.FactorNonZeros() + n - 2);
+      // as well (Eigen's LDL^T keeps it in D): no explicit zeros from 5,000
+      // unknowns; below, relaxed supernodes store at most 30 % zeros each.
+      const Eigen::Index entries = simplicial.FactorNonZeros() + n - 2;
+      if (n - 2 >= 5000)
+      {
+        EXPECT_EQ(supernodal.FactorNonZeros(), entries) << "matrix " << which;
+      }
+      else
+      {
+        EXPECT_GT(supernodal.FactorNonZeros(), entries) << "matrix " << which;
+        EXPECT_LE(static_cast<double>(supernodal.FactorNonZeros()),
+          static_cast<double>(entries) / 0.7)
+          << "matrix " << which;
+      }
     }
   }
 }
