@@ -28,6 +28,99 @@ constexpr int RelaxedSupernodeUnknowns = 5000;
 constexpr int RelaxedSupernodeColumns = 8;
 constexpr double RelaxedSupernodeZeros = 0.3;
 
+/// Panels and updates of at most this many columns use the plain loops below
+/// instead of Eigen's blocked products, Cholesky and triangular solve, whose
+/// set-up (blocking, packing) outweighs their arithmetic at these sizes.
+constexpr Eigen::Index SmallPanelColumns = 16;
+
+/// The lower trapezoid of P(p1:, :) P(p1:p1+columns, :)^T for a column-major
+/// panel P with leading dimension ld and width k.
+///   update  output, updated by columns (column-major), rows above the
+///           diagonal of each column left unset
+void SmallPanelUpdate(const double* panel, Eigen::Index ld, Eigen::Index k, Eigen::Index p1,
+  Eigen::Index updated, Eigen::Index columns, double* update)
+{
+  // Four columns of the panel per sweep of u: a quarter of the loads and
+  // stores of one sweep per column.
+  const Eigen::Index k4 = k - k % 4;
+  for (Eigen::Index c = 0; c < columns; ++c)
+  {
+    double* u = update + c * updated;
+    std::fill(u + c, u + updated, 0.0);
+    const double* column = panel + p1;
+    for (Eigen::Index j = 0; j < k4; j += 4, column += 4 * ld)
+    {
+      const double* c0 = column;
+      const double* c1 = column + ld;
+      const double* c2 = column + 2 * ld;
+      const double* c3 = column + 3 * ld;
+      const double w0 = c0[c], w1 = c1[c], w2 = c2[c], w3 = c3[c];
+      for (Eigen::Index r = c; r < updated; ++r)
+      {
+        u[r] += c0[r] * w0 + c1[r] * w1 + c2[r] * w2 + c3[r] * w3;
+      }
+    }
+    for (Eigen::Index j = k4; j < k; ++j, column += ld)
+    {
+      const double w = column[c];
+      for (Eigen::Index r = c; r < updated; ++r)
+      {
+        u[r] += column[r] * w;
+      }
+    }
+  }
+}
+
+/// In-place Cholesky of a column-major panel (rows by k, leading dimension
+/// rows, k <= rows): its top k by k block becomes L, the rows below it that
+/// block times L^-T (left-looking, column by column).
+///   returns the smallest pivot L(j,j)^2, or the first pivot that is not
+///   positive (possibly not a number), where it stops
+double SmallPanelCholesky(double* panel, Eigen::Index rows, Eigen::Index k)
+{
+  double smallest = std::numeric_limits<double>::infinity();
+  for (Eigen::Index j = 0; j < k; ++j)
+  {
+    double* column = panel + j * rows;
+    // Four finished columns per sweep, as in SmallPanelUpdate.
+    const Eigen::Index j4 = j - j % 4;
+    for (Eigen::Index m = 0; m < j4; m += 4)
+    {
+      const double* p0 = panel + m * rows;
+      const double* p1 = p0 + rows;
+      const double* p2 = p1 + rows;
+      const double* p3 = p2 + rows;
+      const double w0 = p0[j], w1 = p1[j], w2 = p2[j], w3 = p3[j];
+      for (Eigen::Index i = j; i < rows; ++i)
+      {
+        column[i] -= p0[i] * w0 + p1[i] * w1 + p2[i] * w2 + p3[i] * w3;
+      }
+    }
+    for (Eigen::Index m = j4; m < j; ++m)
+    {
+      const double* previous = panel + m * rows;
+      const double w = previous[j];
+      for (Eigen::Index i = j; i < rows; ++i)
+      {
+        column[i] -= previous[i] * w;
+      }
+    }
+    const double pivot = column[j];
+    if (!(pivot > 0.0))
+    {
+      return pivot;
+    }
+    smallest = std::min(smallest, pivot);
+    const double diagonal = std::sqrt(pivot), inverse = 1.0 / diagonal;
+    column[j] = diagonal;
+    for (Eigen::Index i = j + 1; i < rows; ++i)
+    {
+      column[i] *= inverse;
+    }
+  }
+  return smallest;
+}
+
 /// Lower pattern of P A P^T by columns, strictly below the diagonal, and its
 /// transpose (the strictly upper pattern by columns, i.e. the rows of the
 /// lower triangle): what the elimination tree and the column counts read.
@@ -450,8 +543,15 @@ bool SupernodalCholesky::Factorize(const Eigen::SparseMatrix<double>& lower)
         this->Update.resize(static_cast<std::size_t>(updated * columns));
       }
       Panel update(this->Update.data(), updated, columns);
-      update.noalias() =
-        dPanel.middleRows(p1, updated) * dPanel.middleRows(p1, columns).transpose();
+      if (dk <= SmallPanelColumns && columns <= SmallPanelColumns)
+      {
+        SmallPanelUpdate(dPanel.data(), dnr, dk, p1, updated, columns, update.data());
+      }
+      else
+      {
+        update.noalias() =
+          dPanel.middleRows(p1, updated) * dPanel.middleRows(p1, columns).transpose();
+      }
       for (Eigen::Index c = 0; c < columns; ++c)
       {
         const Eigen::Index column = dRows[p1 + c] - f;
@@ -471,18 +571,35 @@ bool SupernodalCholesky::Factorize(const Eigen::SparseMatrix<double>& lower)
       }
       d = following;
     }
-    Eigen::Ref<Eigen::MatrixXd> diagonal = panel.topRows(k);
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(diagonal);
-    if (llt.info() != Eigen::Success)
+    if (k <= SmallPanelColumns)
     {
-      this->SmallestPivot = 0.0;
-      return false;
+      const double smallest = SmallPanelCholesky(panel.data(), nr, k);
+      if (!(smallest > 0.0))
+      {
+        this->SmallestPivot = 0.0;
+        return false;
+      }
+      this->SmallestPivot = std::min(this->SmallestPivot, smallest);
     }
-    this->SmallestPivot = std::min(this->SmallestPivot, diagonal.diagonal().cwiseAbs2().minCoeff());
+    else
+    {
+      Eigen::Ref<Eigen::MatrixXd> diagonal = panel.topRows(k);
+      Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(diagonal);
+      if (llt.info() != Eigen::Success)
+      {
+        this->SmallestPivot = 0.0;
+        return false;
+      }
+      this->SmallestPivot =
+        std::min(this->SmallestPivot, diagonal.diagonal().cwiseAbs2().minCoeff());
+      if (nr > k)
+      {
+        diagonal.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(
+          panel.bottomRows(nr - k));
+      }
+    }
     if (nr > k)
     {
-      diagonal.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(
-        panel.bottomRows(nr - k));
       nextRow[static_cast<std::size_t>(s)] = static_cast<int>(k);
       const int t = this->SupernodeOf[static_cast<std::size_t>(rows[k])];
       link[static_cast<std::size_t>(s)] = head[static_cast<std::size_t>(t)];
