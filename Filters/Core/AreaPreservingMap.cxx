@@ -891,8 +891,8 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
       frozenInHalf[h]);
   };
   RunPair(
-    options.NumberOfThreads != 1 && std::thread::hardware_concurrency() != 1,
-    [&]() { refineHalf(0); }, [&]() { refineHalf(1); });
+    options.NumberOfThreads != 1 && HardwareThreads() > 1, [&]() { refineHalf(0); },
+    [&]() { refineHalf(1); });
   for (int v = 0; v < nv; ++v)
   {
     for (int h = 0; h < 2; ++h)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "DiskResampling.h"
 
+#include "Threads.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
@@ -102,7 +104,7 @@ void ParallelChunks(Eigen::Index count, Eigen::Index chunk, int threads, const B
   const Eigen::Index chunks = (count + chunk - 1) / chunk;
   if (threads <= 0)
   {
-    threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    threads = static_cast<int>(HardwareThreads());
   }
   threads = static_cast<int>(std::min<Eigen::Index>(threads, chunks));
   std::atomic<Eigen::Index> next(0);

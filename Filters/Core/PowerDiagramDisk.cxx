@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "PowerDiagramDisk.h"
+#include "Threads.h"
 #include "TriangleMesh.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -128,9 +129,8 @@ constexpr double Infinity = std::numeric_limits<double>::infinity();
 template <class Body>
 void ParallelFor(std::size_t n, int numberOfThreads, const Body& body)
 {
-  std::size_t threads = numberOfThreads > 0
-    ? static_cast<std::size_t>(numberOfThreads)
-    : std::max<std::size_t>(1, std::thread::hardware_concurrency());
+  std::size_t threads = numberOfThreads > 0 ? static_cast<std::size_t>(numberOfThreads)
+                                            : static_cast<std::size_t>(HardwareThreads());
   // Small jobs are not worth a thread.
   threads = std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 20000));
   if (threads <= 1)

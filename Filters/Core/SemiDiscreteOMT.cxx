@@ -361,7 +361,7 @@ Status SolveSemiDiscreteOMTOnDisk(const Eigen::MatrixXd& sites, const Eigen::Vec
     // regular triangulation of each runs on one core. The outcome is that
     // of one trial at a time.
     const bool speculate =
-      options.NumberOfThreads != 1 && std::thread::hardware_concurrency() > 1 && trialsLastStep > 1;
+      options.NumberOfThreads != 1 && HardwareThreads() > 1 && trialsLastStep > 1;
     auto firstAccepted = [&](const std::vector<int>& exponents)
     {
       int accepted = -1;
