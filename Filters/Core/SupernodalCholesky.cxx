@@ -462,22 +462,40 @@ void SupernodalCholesky::Analyze(
   this->EntrySource.resize(static_cast<std::size_t>(lower.nonZeros()));
   this->EntryTarget.resize(static_cast<std::size_t>(lower.nonZeros()));
   {
+    // Bucketed by supernode first (the row in EntryTarget for now), then
+    // placed supernode by supernode through a map from row to place: a
+    // binary search per entry took 40 % of the analysis (colon_splenic).
     std::vector<int> next(this->EntryStart.begin(), this->EntryStart.end() - 1);
+    std::vector<int> entryColumn(static_cast<std::size_t>(lower.nonZeros()));
     for (int j = 0; j < n; ++j)
     {
       for (int q = outer[j]; q < outer[j + 1]; ++q)
       {
         const int a = this->Position[static_cast<std::size_t>(inner[q])];
         const int b = this->Position[static_cast<std::size_t>(j)];
-        const int row = std::max(a, b), column = std::min(a, b);
-        const int s = this->SupernodeOf[static_cast<std::size_t>(column)];
-        const int f = this->FirstColumn[static_cast<std::size_t>(s)];
-        const int* first = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s)];
-        const int* last = this->Rows.data() + this->RowStart[static_cast<std::size_t>(s) + 1];
-        const Eigen::Index place = std::lower_bound(first, last, row) - first;
-        const int e = next[static_cast<std::size_t>(s)]++;
-        this->EntrySource[static_cast<std::size_t>(e)] = q;
-        this->EntryTarget[static_cast<std::size_t>(e)] = (column - f) * (last - first) + place;
+        const int column = std::min(a, b);
+        const std::size_t e = static_cast<std::size_t>(
+          next[static_cast<std::size_t>(this->SupernodeOf[static_cast<std::size_t>(column)])]++);
+        this->EntrySource[e] = q;
+        this->EntryTarget[e] = std::max(a, b);
+        entryColumn[e] = column;
+      }
+    }
+    std::vector<int> place(static_cast<std::size_t>(n));
+    for (int s = 0; s < supernodes; ++s)
+    {
+      const SupernodeView view = this->Supernode(s);
+      for (int t = 0; t < view.RowCount; ++t)
+      {
+        place[static_cast<std::size_t>(view.Rows[t])] = t;
+      }
+      for (int e = this->EntryStart[static_cast<std::size_t>(s)];
+           e < this->EntryStart[static_cast<std::size_t>(s) + 1]; ++e)
+      {
+        Eigen::Index& target = this->EntryTarget[static_cast<std::size_t>(e)];
+        target = static_cast<Eigen::Index>(entryColumn[static_cast<std::size_t>(e)] - view.First) *
+            view.RowCount +
+          place[static_cast<std::size_t>(target)];
       }
     }
   }
