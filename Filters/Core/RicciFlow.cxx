@@ -77,29 +77,47 @@ void InscribedCentralAngles(const std::vector<double>& chords, std::vector<doubl
   {
     return;
   }
-  auto sumAngles = [&](double R, bool big)
+  // The angles' sum at R, and its derivative in log R
+  // (d 2 asin(u) / d log R = -2 u / sqrt(1 - u^2), u = c / 2R).
+  auto sumAngles = [&](double R, bool big, double* slope = nullptr)
   {
-    double s = 0.0;
+    double s = 0.0, d = 0.0;
     for (size_t t = 0; t < m; ++t)
     {
-      double c = 2.0 * std::asin(std::min(1.0, chords[t] / (2.0 * R)));
+      const double u = std::min(1.0, chords[t] / (2.0 * R));
+      double c = 2.0 * std::asin(u);
+      double dc = u < 1.0 ? -2.0 * u / std::sqrt((1.0 - u) * (1.0 + u)) : 0.0;
       if (big && t == longest)
       {
         c = 2.0 * Pi - c;
+        dc = -dc;
       }
       s += c;
+      d += dc;
+    }
+    if (slope != nullptr)
+    {
+      *slope = d;
     }
     return s;
   };
   const bool big = sumAngles(half, false) < 2.0 * Pi;
-  // Bisection on log R: sum(R) - 2 pi changes sign once on (half, inf).
+  // The sum minus 2 pi, signed to be positive while R is too small (it then
+  // falls with R on the bracket).
+  auto excess = [&](double x, double* slope)
+  {
+    const double s = sumAngles(std::exp(x), big, slope) - 2.0 * Pi;
+    *slope = big ? -*slope : *slope;
+    return big ? -s : s;
+  };
+  // Bracket (lo, hi) of log R: the excess changes sign once on (half, inf).
   double lo = std::log(half), hi = std::log(half);
   double span = 1.0;
   while (true)
   {
     hi = std::log(half) + span;
-    const double s = sumAngles(std::exp(hi), big);
-    if (big ? s > 2.0 * Pi : s < 2.0 * Pi)
+    double slope = 0.0;
+    if (excess(hi, &slope) < 0.0)
     {
       break;
     }
@@ -109,14 +127,32 @@ void InscribedCentralAngles(const std::vector<double>& chords, std::vector<doubl
       return;
     }
   }
+  // Newton's method on log R, kept inside the bracket (bisection where a
+  // step would leave it): ~5 sums of the loop's arcsines instead of the ~50
+  // that bisection to the same precision took (the rule targets of every
+  // outer iteration of the flow call this once per loop).
+  double x = 0.5 * (lo + hi);
   for (int it = 0; it < 200 && hi - lo > 1e-15 * std::max(1.0, std::fabs(hi)); ++it)
   {
-    const double mid = 0.5 * (lo + hi);
-    const double s = sumAngles(std::exp(mid), big);
-    const bool tooSmallR = big ? s < 2.0 * Pi : s > 2.0 * Pi;
-    (tooSmallR ? lo : hi) = mid;
+    double slope = 0.0;
+    const double e = excess(x, &slope);
+    if (e == 0.0)
+    {
+      break;
+    }
+    const double step = e / slope;
+    if (std::fabs(step) <= 1e-15 * std::max(1.0, std::fabs(x)))
+    {
+      break; // x is the root to rounding (a smaller step may not move it at all)
+    }
+    (e > 0.0 ? lo : hi) = x;
+    x -= step;
+    if (!(x > lo && x < hi))
+    {
+      x = 0.5 * (lo + hi);
+    }
   }
-  const double R = std::exp(0.5 * (lo + hi));
+  const double R = std::exp(x);
   for (size_t t = 0; t < m; ++t)
   {
     angles[t] = 2.0 * std::asin(std::min(1.0, chords[t] / (2.0 * R)));
