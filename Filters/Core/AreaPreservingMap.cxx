@@ -73,6 +73,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -628,17 +629,42 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
       H.resize(unknowns, unknowns);
       H.setFromTriplets(triplets.begin(), triplets.end());
       H.makeCompressed();
-      auto slotOf = [&H](int row, int column)
+      // Each triplet's place in H's values, column by column through a map
+      // from row to place (a binary search per triplet was ~1 % of
+      // colon_splenic's run): the triplets bucketed by column first.
+      std::vector<int> bucketStart(static_cast<std::size_t>(unknowns) + 1, 0);
+      for (std::size_t k = 0; k < offDiagonal; ++k)
       {
-        const int* first = H.innerIndexPtr() + H.outerIndexPtr()[column];
-        const int* last = H.innerIndexPtr() + H.outerIndexPtr()[column + 1];
-        return static_cast<int>(std::lower_bound(first, last, row) - H.innerIndexPtr());
-      };
+        ++bucketStart[static_cast<std::size_t>(triplets[k].col()) + 1];
+      }
+      std::partial_sum(bucketStart.begin(), bucketStart.end(), bucketStart.begin());
+      std::vector<int> byColumn(offDiagonal);
+      {
+        std::vector<int> next(bucketStart.begin(), bucketStart.end() - 1);
+        for (std::size_t k = 0; k < offDiagonal; ++k)
+        {
+          byColumn[static_cast<std::size_t>(next[static_cast<std::size_t>(triplets[k].col())]++)] =
+            static_cast<int>(k);
+        }
+      }
       slots.resize(offDiagonal);
+      std::vector<int> place(static_cast<std::size_t>(unknowns));
+      for (int c = 0; c < unknowns; ++c)
+      {
+        for (int p = H.outerIndexPtr()[c]; p < H.outerIndexPtr()[c + 1]; ++p)
+        {
+          place[static_cast<std::size_t>(H.innerIndexPtr()[p])] = p;
+        }
+        for (int b = bucketStart[static_cast<std::size_t>(c)];
+             b < bucketStart[static_cast<std::size_t>(c) + 1]; ++b)
+        {
+          const std::size_t k = static_cast<std::size_t>(byColumn[static_cast<std::size_t>(b)]);
+          slots[k] = place[static_cast<std::size_t>(triplets[k].row())];
+        }
+      }
       offDiagonalValues.assign(static_cast<std::size_t>(H.nonZeros()), 0.0);
       for (std::size_t k = 0; k < offDiagonal; ++k)
       {
-        slots[k] = slotOf(triplets[k].row(), triplets[k].col());
         offDiagonalValues[static_cast<std::size_t>(slots[k])] += triplets[k].value();
       }
       patternKnown = true;
