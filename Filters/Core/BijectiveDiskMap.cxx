@@ -21,6 +21,14 @@ namespace omtparam
 
 namespace
 {
+/// The radius from which the radial area start's rim is respaced
+/// (RespaceRimAngles). colon_rectosigmoid, the one real mesh with that
+/// start, 2026-12-22: inverted faces 104 -> 16, area-ratio std 5.73 -> 0.46,
+/// within ±10 % 69 % -> 84 %; from 0.7, 0.8, 0.85, 0.88, 0.92 and 0.95 it
+/// ends with 46, 30, 26, 19, 33 and 28 inverted faces (std 0.23-2.5). The
+/// outcome is that sensitive; no radius reached none.
+constexpr double RimRespacingRadius = 0.9;
+
 /// tan(theta / 2) of the corner at p between q and r (sin / (1 + cos), exact
 /// for needles; infinite for a flat corner).
 double HalfAngleTangent(
@@ -539,6 +547,87 @@ Status ComputeRadialAreaStart(const TriangleMesh& mesh, const std::vector<int>& 
   return Status::Success();
 }
 
+Status RespaceRimAngles(const TriangleMesh& mesh, const std::vector<int>& exteriorLoop,
+  double innerRadius, Eigen::MatrixXd& UV)
+{
+  const std::size_t n = exteriorLoop.size();
+  if (UV.rows() != mesh.NumberOfVertices() || UV.cols() != 2 || n < 3 ||
+    !(innerRadius >= 0.0 && innerRadius < 1.0))
+  {
+    return Status(StatusCode::InvalidParameter, "rim respacing: arguments do not fit the mesh");
+  }
+  // The loop's angles, unwrapped in loop order (reversed where the loop runs
+  // clockwise), and its cumulative 3-D length.
+  const bool clockwise = LoopSignedArea2D(UV, exteriorLoop) < 0.0;
+  std::vector<int> loop(exteriorLoop);
+  if (clockwise)
+  {
+    std::reverse(loop.begin(), loop.end());
+  }
+  std::vector<double> from(n), length(n + 1, 0.0);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    from[k] = std::atan2(UV(loop[k], 1), UV(loop[k], 0));
+    if (k > 0)
+    {
+      from[k] = from[k - 1] + std::remainder(from[k] - from[k - 1], 2.0 * Pi);
+      if (!(from[k] > from[k - 1]))
+      {
+        return Status(StatusCode::InvalidParameter, "rim respacing: loop angles not increasing");
+      }
+    }
+    const double edge = (mesh.V.row(loop[(k + 1) % n]) - mesh.V.row(loop[k])).norm();
+    if (!(edge > 0.0))
+    {
+      return Status(StatusCode::InvalidParameter, "rim respacing: a loop edge of zero length");
+    }
+    length[k + 1] = length[k] + edge;
+  }
+  if (!(from[n - 1] < from[0] + 2.0 * Pi))
+  {
+    return Status(StatusCode::InvalidParameter, "rim respacing: the loop turns more than once");
+  }
+  std::vector<double> to(n);
+  double offset = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    to[k] = 2.0 * Pi * length[k] / length[n];
+    offset += from[k] - to[k];
+  }
+  offset /= static_cast<double>(n);
+  for (double& angle : to)
+  {
+    angle += offset;
+  }
+  // The periodic piecewise-linear map from[k] -> to[k].
+  auto respaced = [&](double angle)
+  {
+    const double turns = std::floor((angle - from[0]) / (2.0 * Pi));
+    const double a = angle - 2.0 * Pi * turns; // in [from[0], from[0] + 2 pi)
+    const std::size_t k =
+      static_cast<std::size_t>(std::upper_bound(from.begin(), from.end(), a) - from.begin());
+    const double a0 = from[k - 1], b0 = to[k - 1];
+    const double a1 = k < n ? from[k] : from[0] + 2.0 * Pi;
+    const double b1 = k < n ? to[k] : to[0] + 2.0 * Pi;
+    return b0 + (a - a0) / (a1 - a0) * (b1 - b0) + 2.0 * Pi * turns;
+  };
+  for (Eigen::Index v = 0; v < UV.rows(); ++v)
+  {
+    const double r = UV.row(v).norm();
+    if (!(r > innerRadius))
+    {
+      continue;
+    }
+    const double t = std::min(1.0, (r - innerRadius) / (1.0 - innerRadius));
+    const double w = t * t * (3.0 - 2.0 * t);
+    const double angle = std::atan2(UV(v, 1), UV(v, 0));
+    const double turned = angle + w * (respaced(angle) - angle);
+    UV(v, 0) = r * std::cos(turned);
+    UV(v, 1) = r * std::sin(turned);
+  }
+  return Status::Success();
+}
+
 const char* TransportStartName(TransportStartKind kind)
 {
   switch (kind)
@@ -575,6 +664,8 @@ Status ComputeTransportStart(const TriangleMesh& mesh, const std::vector<std::ve
     Eigen::MatrixXd radial;
     if (ComputeRadialAreaStart(mesh, loops[0], conformalUV, &radial).Ok())
     {
+      // Not respaced where the loop does not allow it: the radial start as it is.
+      RespaceRimAngles(mesh, loops[0], RimRespacingRadius, radial);
       start->UV = radial;
       start->Kind = TransportStartKind::RadialAreaStart;
     }

@@ -110,15 +110,37 @@ Status ComputeBijectiveDiskMap(const TriangleMesh& mesh, const std::vector<std::
 Status ComputeRadialAreaStart(const TriangleMesh& mesh, const std::vector<int>& exteriorLoop,
   const Eigen::MatrixXd& UV, Eigen::MatrixXd* startUV, int bins = 0);
 
+/// Respaces the angles near the rim of a disk map: the exterior loop's
+/// vertices get angles spaced by the 3-D lengths of its edges (the rotation
+/// that keeps their mean angle), and every point at a radius r > innerRadius
+/// is turned by w(r) times the same monotone, periodic, piecewise-linear map
+/// of angles, w rising smoothly from 0 at innerRadius to 1 on the circle.
+/// Radii are kept. For the radial area start of a long closed tube: the
+/// transport, a gradient map, keeps the sites' angular order, so the final
+/// map spaces the open end as the conformal map does (colon_rectosigmoid:
+/// gaps 0.005-0.22 rad for 3-D edges within a factor 7.8), and the rings
+/// there are thinner than a wide gap's chord sags
+/// (Documentation/AlgorithmNotes-OMT.md, "The rim respaced").
+///   mesh  #V by 3; exteriorLoop  its vertices in order, running once round
+///         the origin in UV
+///   innerRadius  in [0, 1)
+///   UV  #V by 2 in the closed unit disk, changed in place
+///   returns Ok, or InvalidParameter (sizes, innerRadius, a zero-length loop
+///   edge, or loop angles that do not turn once round the origin
+///   monotonically: UV unchanged)
+Status RespaceRimAngles(const TriangleMesh& mesh, const std::vector<int>& exteriorLoop,
+  double innerRadius, Eigen::MatrixXd& UV);
+
 /// Where the transport's sites come from.
 enum class TransportStartKind
 {
   /// The conformal map itself (the paper's sites).
   ConformalMap,
-  /// ComputeRadialAreaStart of the conformal map: a disk (one loop) whose
-  /// conformal map has faces below 1e-24 of their area share (the tip-centred
-  /// map of a long closed tube); the measured floor of a map the transport
-  /// starts from is 8e-19 (amoeba_annulus).
+  /// ComputeRadialAreaStart of the conformal map, its rim then respaced
+  /// (RespaceRimAngles from radius 0.9): a disk (one loop) whose conformal
+  /// map has faces below 1e-24 of their area share (the tip-centred map of a
+  /// long closed tube); the measured floor of a map the transport starts
+  /// from is 8e-19 (amoeba_annulus).
   RadialAreaStart,
   /// ComputeBijectiveDiskMap with the conformal exterior: the conformal map
   /// collapses faces (CountCollapsedFaces), or has faces below 1e-24 of their

@@ -131,6 +131,92 @@ TEST(BijectiveDiskMap, LongClosedTubeHasNoCollapsedFace)
   }
 }
 
+// RespaceRimAngles on a planar disk (its boundary a regular polygon, so its
+// 3-D loop edges are equal) whose UV angles are warped unevenly: the loop
+// comes back to equal gaps, points inside the inner radius do not move, no
+// point changes its radius, and the angular order on every circle is kept.
+TEST(BijectiveDiskMap, RespaceRimAnglesSpacesTheLoopByItsLength)
+{
+  const TriangleMesh mesh = MakeDisk(12);
+  const std::vector<std::vector<int>> loops = ExteriorFirst(mesh);
+  const std::vector<int>& loop = loops[0];
+  const std::size_t n = loop.size();
+  // The warp a -> a + 0.4 sin(a) (monotone): loop gaps from 0.6 to 1.4 times even.
+  auto warp = [](double a) { return a + 0.4 * std::sin(a); };
+  Eigen::MatrixXd UV(mesh.NumberOfVertices(), 2);
+  for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+  {
+    const double r = mesh.V.row(v).head<2>().norm();
+    const double a = warp(std::atan2(mesh.V(v, 1), mesh.V(v, 0)));
+    UV.row(v) << r * std::cos(a), r * std::sin(a);
+  }
+  for (bool reversed : { false, true })
+  {
+    SCOPED_TRACE(reversed ? "loop given clockwise" : "loop given counterclockwise");
+    std::vector<int> given = loop;
+    if (reversed)
+    {
+      std::reverse(given.begin(), given.end());
+    }
+    Eigen::MatrixXd respaced = UV;
+    const double inner = 0.6;
+    ASSERT_TRUE(RespaceRimAngles(mesh, given, inner, respaced).Ok());
+    std::vector<double> angles;
+    for (int v : loop)
+    {
+      angles.push_back(std::atan2(respaced(v, 1), respaced(v, 0)));
+    }
+    std::sort(angles.begin(), angles.end());
+    double smallest = 10.0, largest = 0.0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const double gap = k + 1 < n ? angles[k + 1] - angles[k] : angles[0] + 2.0 * Pi - angles[k];
+      smallest = std::min(smallest, gap);
+      largest = std::max(largest, gap);
+    }
+    EXPECT_NEAR(smallest, 2.0 * Pi / static_cast<double>(n), 1e-12);
+    EXPECT_NEAR(largest, 2.0 * Pi / static_cast<double>(n), 1e-12);
+    for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+    {
+      const double r = UV.row(v).norm();
+      EXPECT_NEAR(respaced.row(v).norm(), r, 1e-15) << "vertex " << v;
+      if (r <= inner)
+      {
+        EXPECT_EQ(respaced.row(v), UV.row(v)) << "vertex " << v;
+      }
+    }
+    // The disk's rings: each keeps the angular order of its points.
+    for (int v = 0; v < mesh.NumberOfVertices(); ++v)
+    {
+      for (int w = 0; w < mesh.NumberOfVertices(); ++w)
+      {
+        const double r = UV.row(v).norm();
+        if (v == w || r <= inner || std::fabs(UV.row(w).norm() - r) > 1e-12)
+        {
+          continue;
+        }
+        const double before =
+          std::remainder(std::atan2(UV(w, 1), UV(w, 0)) - std::atan2(UV(v, 1), UV(v, 0)), 2.0 * Pi);
+        const double after = std::remainder(
+          std::atan2(respaced(w, 1), respaced(w, 0)) - std::atan2(respaced(v, 1), respaced(v, 0)),
+          2.0 * Pi);
+        if (std::fabs(before) < 0.5)
+        {
+          EXPECT_GT(before * after, 0.0) << "vertices " << v << " and " << w;
+        }
+      }
+    }
+  }
+  // Refused, UV unchanged: an inner radius of 1, and loop angles that do not
+  // increase (two loop vertices swapped).
+  Eigen::MatrixXd copy = UV;
+  EXPECT_EQ(RespaceRimAngles(mesh, loop, 1.0, copy).Code, StatusCode::InvalidParameter);
+  std::vector<int> swapped = loop;
+  std::swap(swapped[3], swapped[7]);
+  EXPECT_EQ(RespaceRimAngles(mesh, swapped, 0.5, copy).Code, StatusCode::InvalidParameter);
+  EXPECT_EQ(copy, UV);
+}
+
 // The tip-centred conformal map of a tube 40 radii long closed at one end has
 // sites down to radius 4e-18: the transport cannot start there. The radial
 // area start puts ring k at the radius whose disk share is the 3-D area share

@@ -33,9 +33,9 @@ const std::map<std::string, std::string>& KnownDefects()
 {
   static const std::map<std::string, std::string> defects = {
     { "colon_rectosigmoid_gca00060.vtp",
-      "a tube closed at one end: from the radial area start the transport converges, but the "
-      "centroid map of its thin ring-shaped cells turns 22.5k faces over, and the untangling "
-      "and the refinement leave 104 of them (std ~5.7, 69 % within 10 %)" },
+      "a tube closed at one end: from the radial area start (its rim respaced) the transport "
+      "converges, but the thin rings near the open end cannot hold the faces there, and the "
+      "untangling and the refinement leave 16 inverted (std ~0.46, 84 % within 10 %)" },
   };
   return defects;
 }
