@@ -33,6 +33,38 @@ constexpr double RelaxedSupernodeZeros = 0.3;
 /// set-up (blocking, packing) outweighs their arithmetic at these sizes.
 constexpr Eigen::Index SmallPanelColumns = 16;
 
+/// out[i] += sign * sum over m < count of P_m[i] P_m[w], for i in [begin, end),
+/// P_m = columns + m ld (column m of a column-major panel, leading dimension
+/// ld): the inner loop of SmallPanelUpdate and SmallPanelCholesky. Four
+/// columns per sweep of out: a quarter of the loads and stores of one sweep
+/// per column.
+void AddColumnProducts(double* out, const double* columns, Eigen::Index ld, Eigen::Index count,
+  Eigen::Index w, Eigen::Index begin, Eigen::Index end, double sign)
+{
+  const Eigen::Index count4 = count - count % 4;
+  const double* column = columns;
+  for (Eigen::Index m = 0; m < count4; m += 4, column += 4 * ld)
+  {
+    const double* c0 = column;
+    const double* c1 = column + ld;
+    const double* c2 = column + 2 * ld;
+    const double* c3 = column + 3 * ld;
+    const double w0 = sign * c0[w], w1 = sign * c1[w], w2 = sign * c2[w], w3 = sign * c3[w];
+    for (Eigen::Index i = begin; i < end; ++i)
+    {
+      out[i] += c0[i] * w0 + c1[i] * w1 + c2[i] * w2 + c3[i] * w3;
+    }
+  }
+  for (Eigen::Index m = count4; m < count; ++m, column += ld)
+  {
+    const double weight = sign * column[w];
+    for (Eigen::Index i = begin; i < end; ++i)
+    {
+      out[i] += column[i] * weight;
+    }
+  }
+}
+
 /// The lower trapezoid of P(p1:, :) P(p1:p1+columns, :)^T for a column-major
 /// panel P with leading dimension ld and width k.
 ///   update  output, updated by columns (column-major), rows above the
@@ -40,34 +72,11 @@ constexpr Eigen::Index SmallPanelColumns = 16;
 void SmallPanelUpdate(const double* panel, Eigen::Index ld, Eigen::Index k, Eigen::Index p1,
   Eigen::Index updated, Eigen::Index columns, double* update)
 {
-  // Four columns of the panel per sweep of u: a quarter of the loads and
-  // stores of one sweep per column.
-  const Eigen::Index k4 = k - k % 4;
   for (Eigen::Index c = 0; c < columns; ++c)
   {
     double* u = update + c * updated;
     std::fill(u + c, u + updated, 0.0);
-    const double* column = panel + p1;
-    for (Eigen::Index j = 0; j < k4; j += 4, column += 4 * ld)
-    {
-      const double* c0 = column;
-      const double* c1 = column + ld;
-      const double* c2 = column + 2 * ld;
-      const double* c3 = column + 3 * ld;
-      const double w0 = c0[c], w1 = c1[c], w2 = c2[c], w3 = c3[c];
-      for (Eigen::Index r = c; r < updated; ++r)
-      {
-        u[r] += c0[r] * w0 + c1[r] * w1 + c2[r] * w2 + c3[r] * w3;
-      }
-    }
-    for (Eigen::Index j = k4; j < k; ++j, column += ld)
-    {
-      const double w = column[c];
-      for (Eigen::Index r = c; r < updated; ++r)
-      {
-        u[r] += column[r] * w;
-      }
-    }
+    AddColumnProducts(u, panel + p1, ld, k, c, c, updated, 1.0);
   }
 }
 
@@ -82,29 +91,7 @@ double SmallPanelCholesky(double* panel, Eigen::Index rows, Eigen::Index k)
   for (Eigen::Index j = 0; j < k; ++j)
   {
     double* column = panel + j * rows;
-    // Four finished columns per sweep, as in SmallPanelUpdate.
-    const Eigen::Index j4 = j - j % 4;
-    for (Eigen::Index m = 0; m < j4; m += 4)
-    {
-      const double* p0 = panel + m * rows;
-      const double* p1 = p0 + rows;
-      const double* p2 = p1 + rows;
-      const double* p3 = p2 + rows;
-      const double w0 = p0[j], w1 = p1[j], w2 = p2[j], w3 = p3[j];
-      for (Eigen::Index i = j; i < rows; ++i)
-      {
-        column[i] -= p0[i] * w0 + p1[i] * w1 + p2[i] * w2 + p3[i] * w3;
-      }
-    }
-    for (Eigen::Index m = j4; m < j; ++m)
-    {
-      const double* previous = panel + m * rows;
-      const double w = previous[j];
-      for (Eigen::Index i = j; i < rows; ++i)
-      {
-        column[i] -= previous[i] * w;
-      }
-    }
+    AddColumnProducts(column, panel, rows, j, j, j, rows, -1.0);
     const double pivot = column[j];
     if (!(pivot > 0.0))
     {
