@@ -2,6 +2,7 @@
 #include "BijectiveDiskMap.h"
 
 #include "Distortion.h"
+#include "MeshTopology.h"
 
 #include "RicciFlow.h"
 #include "SparseSolver.h"
@@ -154,12 +155,7 @@ Status ComputeBijectiveDiskMap(const TriangleMesh& mesh, const std::vector<std::
   Eigen::MatrixXd boundary(static_cast<Eigen::Index>(m), 2);
   if (exteriorUV.size() == 0)
   {
-    std::vector<double> cumulative(m + 1, 0.0);
-    for (size_t t = 0; t < m; ++t)
-    {
-      cumulative[t + 1] =
-        cumulative[t] + (mesh.V.row(exterior[(t + 1) % m]) - mesh.V.row(exterior[t])).norm();
-    }
+    const std::vector<double> cumulative = BoundaryLoopArcLengths(mesh.V, exterior);
     if (!(cumulative[m] > 0.0))
     {
       return Status(StatusCode::InvalidParameter, "the exterior loop has zero length");
@@ -564,7 +560,8 @@ Status RespaceRimAngles(const TriangleMesh& mesh, const std::vector<int>& exteri
   {
     std::reverse(loop.begin(), loop.end());
   }
-  std::vector<double> from(n), length(n + 1, 0.0);
+  const std::vector<double> length = BoundaryLoopArcLengths(mesh.V, loop);
+  std::vector<double> from(n);
   for (std::size_t k = 0; k < n; ++k)
   {
     from[k] = std::atan2(UV(loop[k], 1), UV(loop[k], 0));
@@ -576,12 +573,10 @@ Status RespaceRimAngles(const TriangleMesh& mesh, const std::vector<int>& exteri
         return Status(StatusCode::InvalidParameter, "rim respacing: loop angles not increasing");
       }
     }
-    const double edge = (mesh.V.row(loop[(k + 1) % n]) - mesh.V.row(loop[k])).norm();
-    if (!(edge > 0.0))
+    if (!(length[k + 1] > length[k]))
     {
       return Status(StatusCode::InvalidParameter, "rim respacing: a loop edge of zero length");
     }
-    length[k + 1] = length[k] + edge;
   }
   if (!(from[n - 1] < from[0] + 2.0 * Pi))
   {

@@ -332,13 +332,18 @@ int MeshTopology::FindEdge(int i, int j) const
 
 double BoundaryLoopLength(const Eigen::MatrixXd& V, const std::vector<int>& loop)
 {
-  double length = 0.0;
+  return BoundaryLoopArcLengths(V, loop).back();
+}
+
+std::vector<double> BoundaryLoopArcLengths(const Eigen::MatrixXd& V, const std::vector<int>& loop)
+{
   const size_t n = loop.size();
-  for (size_t i = 0; i < n; ++i)
+  std::vector<double> lengths(n + 1, 0.0);
+  for (size_t t = 0; t < n; ++t)
   {
-    length += (V.row(loop[i]) - V.row(loop[(i + 1) % n])).norm();
+    lengths[t + 1] = lengths[t] + (V.row(loop[(t + 1) % n]) - V.row(loop[t])).norm();
   }
-  return length;
+  return lengths;
 }
 
 std::vector<bool> LoopVertexFlags(int numberOfVertices, const std::vector<std::vector<int>>& loops)

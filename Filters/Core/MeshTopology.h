@@ -120,6 +120,12 @@ int LongestBoundaryLoop(const Eigen::MatrixXd& V, const std::vector<std::vector<
 ///   V  #V by 2 or 3 positions, loop  ordered vertex indices
 double BoundaryLoopLength(const Eigen::MatrixXd& V, const std::vector<int>& loop);
 
+/// Cumulative lengths along a closed loop, in loop order.
+///   V  #V by 2 or 3 positions, loop  ordered vertex indices
+///   returns #loop + 1 values: 0, the length from loop[0] to each following
+///   vertex, and the whole loop's length last
+std::vector<double> BoundaryLoopArcLengths(const Eigen::MatrixXd& V, const std::vector<int>& loop);
+
 /// Flags of the vertices that lie on any of the given loops.
 ///   numberOfVertices  #V, loops  vertex lists with indices in [0, #V)
 ///   returns #V flags
