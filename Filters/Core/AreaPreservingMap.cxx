@@ -49,7 +49,10 @@
 // are untangled first (UntangleInvertedFaces: each free vertex of an inverted
 // face moves into the kernel of its 1-ring, the region growing ring by ring
 // where that kernel is empty), and the refinement then restores the face
-// areas around them without inverting anything again.
+// areas around them without inverting anything again. Faces that untangling
+// cannot turn, because a whole cluster must move at once, go to the
+// foldover-free energy of Garanzha et al. (UntangleFoldoverFree) over the
+// rings around them: colon_rectosigmoid's 16 (its rim).
 //
 // Two cores. The refinement's two main passes run in two halves of the disk
 // at once, each with the other half frozen, then over a seam band between
@@ -59,6 +62,7 @@
 #include "AreaPreservingMap.h"
 
 #include "Distortion.h"
+#include "FoldoverFreeUntangling.h"
 #include "MeshTopology.h"
 #include "SparseSolver.h"
 #include "Threads.h"
@@ -969,6 +973,62 @@ double LowestEdgeDistance(const std::vector<Eigen::Vector3d>& lines, const Eigen
   return lowest;
 }
 
+/// Faces the vertex-by-vertex untangling leaves inverted are untangled by
+/// the foldover-free energy (FoldoverFreeUntangling.h) over the vertices
+/// within FoldoverFreeRings rings of them, the region doubled up to
+/// FoldoverFreeLargestRings while some remain. Measured on
+/// colon_rectosigmoid, the only real mesh that needs it (16 faces left, 13
+/// of them with every corner beyond radius 0.99): with area weight 0.5, 4
+/// rings left all 16 and 8 or 16 rings none; at 8 rings, area weight 0.9
+/// ended with std 0.164 (max 17.5) against 0.204 (max 23.8) with 0.5, and
+/// 0.1 left 5 faces (AlgorithmNotes-OMT.md, "The foldover-free untangling").
+constexpr int FoldoverFreeRings = 8;
+constexpr int FoldoverFreeLargestRings = 32;
+constexpr double FoldoverFreeAreaWeight = 0.9;
+
+/// Reference triangles of the foldover-free untangling (#F by 4, see
+/// UntangleFoldoverFree): each face's current triangle, mirrored across its
+/// first edge where it is inverted and raised to a twentieth of its target
+/// area where flatter, then scaled to its target area. The untangling then
+/// keeps the shapes the transport and the refinement gave the faces (on a
+/// long tube's rim they are stretched along the circle a hundredfold, which
+/// 3-D reference shapes fight) and moves the areas towards their targets.
+///   UV  #V by 2, F  #F by 3, targets  #F positive target areas
+Eigen::MatrixXd UntanglingReferenceTriangles(
+  const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F, const Eigen::VectorXd& targets)
+{
+  constexpr double flattest = 0.05;
+  Eigen::MatrixXd reference(F.rows(), 4);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  {
+    const Eigen::Vector2d e1 = (UV.row(F(f, 1)) - UV.row(F(f, 0))).transpose();
+    Eigen::Vector2d e2 = (UV.row(F(f, 2)) - UV.row(F(f, 0))).transpose();
+    const double length = e1.norm();
+    const Eigen::Vector2d along =
+      length > 0.0 ? Eigen::Vector2d(e1 / length) : Eigen::Vector2d(1.0, 0.0);
+    const Eigen::Vector2d normal(-along.y(), along.x());
+    double area = 0.5 * (e1.x() * e2.y() - e1.y() * e2.x());
+    if (area < 0.0)
+    {
+      e2 = 2.0 * along.dot(e2) * along - e2;
+      area = -area;
+    }
+    Eigen::Vector2d base = e1;
+    if (length == 0.0)
+    {
+      base = std::sqrt(targets(f)) * along; // a collapsed first edge: any base will do
+    }
+    if (area < flattest * targets(f))
+    {
+      area = flattest * targets(f);
+      e2 = along.dot(e2) * along + (2.0 * area / base.norm()) * normal;
+    }
+    const double scale = std::sqrt(targets(f) / area);
+    reference.row(f) << scale * base.x(), scale * base.y(), scale * e2.x(), scale * e2.y();
+  }
+  return reference;
+}
+
 } // namespace
 
 int UntangleInvertedFaces(
@@ -1480,6 +1540,32 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
       // lower: dropped, measured 2026-12-21 (AlgorithmNotes-OMT.md,
       // "Fewer refinement factorizations").
       UntangleInvertedFaces(mesh3d.F, onBoundary, 100, uv);
+      std::vector<int> inverted;
+      for (int radius = FoldoverFreeRings; radius <= FoldoverFreeLargestRings; radius *= 2)
+      {
+        inverted.clear();
+        const Eigen::VectorXd areas = SignedFaceAreas2D(uv, mesh3d.F);
+        for (Eigen::Index f = 0; f < areas.size(); ++f)
+        {
+          if (!(areas(f) > 0.0))
+          {
+            inverted.push_back(static_cast<int>(f));
+          }
+        }
+        if (inverted.empty())
+        {
+          break;
+        }
+        std::vector<bool> movable = FaceNeighbourhood(mesh3d.F, inverted, rings, radius);
+        for (int v = 0; v < nv; ++v)
+        {
+          movable[v] = movable[v] && !onBoundary[v];
+        }
+        FoldoverFreeOptions untangling;
+        untangling.AreaWeight = FoldoverFreeAreaWeight;
+        UntangleFoldoverFree(mesh3d.F, UntanglingReferenceTriangles(uv, mesh3d.F, faceTargets),
+          movable, untangling, uv);
+      }
     }
     // Then the same with the exterior loop sliding along the circle: the
     // OMT sizes a circle vertex's arc by its cell, not by its faces, and an

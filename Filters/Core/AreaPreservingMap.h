@@ -112,7 +112,8 @@ constexpr double HoleAreaFloor = 0.1;
 ///         the refinement keeps the transport structure, see
 ///         Documentation/AlgorithmNotes-OMT.md); 10 meets the quality targets
 ///         on the real meshes. Faces a placement leaves inverted are
-///         untangled (1-ring kernel) whatever this value.
+///         untangled (1-ring kernel, then the foldover-free energy of
+///         FoldoverFreeUntangling.h) whatever this value.
 /// Returns Ok or the failure of the OMT solve (NotConverged states the residual),
 /// InvalidParameter for inconsistent arguments (including holes that would
 /// cover the whole disk).

@@ -26,16 +26,18 @@ namespace
 {
 using omtparam_testing::FieldValue;
 
-/// Meshes on which stage 2 does not meet the targets yet, with the measured
-/// cause. They are reported as skipped (with their figures), never as passing;
-/// once a fix makes one meet every target the test asserts it like the others.
+/// Meshes on which stage 2 does not meet the area-ratio targets yet, with the
+/// measured cause. The transport's convergence and the absence of inverted
+/// faces and holes are asserted on them too; the area-ratio figures are
+/// reported as skipped (with their figures), never as passing. Once a fix
+/// makes one meet every target the test asserts it like the others.
 const std::map<std::string, std::string>& KnownDefects()
 {
   static const std::map<std::string, std::string> defects = {
     { "colon_rectosigmoid_gca00060.vtp",
       "a tube closed at one end: from the radial area start (its rim respaced) the transport "
-      "converges, but the thin rings near the open end cannot hold the faces there, and the "
-      "untangling and the refinement leave 16 inverted (std ~0.46, 84 % within 10 %)" },
+      "converges and the foldover-free untangling leaves no inverted face, but the refinement "
+      "stalls in the thin rings near the open end (std ~0.16, max ~17, 85 % within 10 %)" },
   };
   return defects;
 }
@@ -81,16 +83,16 @@ TEST_P(RealMeshOMT, MeetsTheAreaTargets)
     FieldValue(output, "InvertedFaces") == 0 && FieldValue(output, "InvertedHoles") == 0 &&
     FieldValue(output, "AreaRatioStd") <= 0.04 && FieldValue(output, "AreaRatioMax") <= 2.0 &&
     FieldValue(output, "AreaRatioWithin10Percent") >= 0.95;
-  if (known != KnownDefects().end() && !meetsTargets)
-  {
-    GTEST_SKIP() << "known defect, not fixed yet: " << known->second << " (" << figures.str()
-                 << ")";
-  }
   ASSERT_TRUE(ok) << area->GetStatusMessage();
   EXPECT_LE(FieldValue(output, "OMTIterations"), 50);
   EXPECT_LE(FieldValue(output, "OMTMaxRelativeAreaError"), area->GetTolerance());
   EXPECT_EQ(FieldValue(output, "InvertedFaces"), 0.0);
   EXPECT_EQ(FieldValue(output, "InvertedHoles"), 0.0);
+  if (known != KnownDefects().end() && !meetsTargets && !HasFailure())
+  {
+    GTEST_SKIP() << "known defect, not fixed yet: " << known->second << " (" << figures.str()
+                 << ")";
+  }
   EXPECT_LE(FieldValue(output, "AreaRatioStd"), 0.04);
   EXPECT_LE(FieldValue(output, "AreaRatioMax"), 2.0);
   EXPECT_GE(FieldValue(output, "AreaRatioWithin10Percent"), 0.95);
