@@ -52,7 +52,11 @@
 // areas around them without inverting anything again. Faces that untangling
 // cannot turn, because a whole cluster must move at once, go to the
 // foldover-free energy of Garanzha et al. (UntangleFoldoverFree) over the
-// rings around them: colon_rectosigmoid's 16 (its rim).
+// rings around them: colon_rectosigmoid's 16 (its rim). On that mesh the
+// passes then stall short of the quality targets, with faces collapsed to
+// 1e-8 of their targets near the open end; a map that misses a target gets
+// polishing passes (PolishRounds) whose residual grows without bound as a
+// face collapses.
 //
 // Two cores. The refinement's two main passes run in two halves of the disk
 // at once, each with the other half frozen, then over a seam band between
@@ -315,6 +319,45 @@ constexpr int SplitRefinementVertices = 4000;
 /// 1 % over and splits with none.
 constexpr double SplitRefinementTangledFaces = 0.05;
 
+/// Issue 4's quality targets of the per-face area ratio: the polishing
+/// passes (below) run only while a map misses one of them.
+constexpr double TargetAreaRatioStd = 0.04;
+constexpr double TargetAreaRatioMax = 2.0;
+constexpr double TargetFractionWithin10Percent = 0.95;
+
+/// Polishing passes after the extra passes, on an embedding that still
+/// misses a target: at most PolishRounds passes of PolishSteps steps, each
+/// over the vertices within PolishRings rings of the faces more than 10 %
+/// off their targets, with RefinementKind::Polishing. Only
+/// colon_rectosigmoid gets there (every other real mesh meets the targets
+/// before). Measured on it (CLI, 2026-12-24; rings, steps, rounds -> std,
+/// max, within +-10 %, s): none 0.164, 17.5, 85.2 %, 5.8; 1, 60, 4 ->
+/// 0.063, 2.63, 92.1 %, 8.6; 3, 60, 4 -> 0.056, 3.36, 94.5 %, 10.5 (too
+/// close to CGAL Iterative_authalic's 20.6 s / 2); 1, 30, 2 -> 0.18, 46,
+/// 91.4 %, 7.6 (AlgorithmNotes-OMT.md, "Polishing passes").
+constexpr int PolishRounds = 4;
+constexpr int PolishSteps = 60;
+constexpr int PolishRings = 1;
+
+/// What a refinement pass minimizes and how it damps its steps (RefineFaceAreas).
+enum class RefinementKind
+{
+  /// The relative residuals r_f = (A_f - T_f) / T_f, each unknown damped by
+  /// its own Gauss-Newton diagonal (Marquardt).
+  Standard,
+  /// For the polishing passes (PolishRounds), from an embedding: the
+  /// residual sqrt(a_f) - 1 / sqrt(a_f) of the area ratio a_f = A_f / T_f,
+  /// whose square a_f + 1 / a_f - 2 grows without bound as a face collapses
+  /// (the standard residual stays at most 1 there, and faces at 1e-8 to
+  /// 1e-13 of their targets stayed jammed), and both unknowns of a free
+  /// vertex damped by the larger of their two diagonals (per unknown, a
+  /// vertex of faces stretched a hundredfold along the circle is damped
+  /// little along them, and its steps ran far). Each alone broke targets on
+  /// other meshes in the standard passes (brain max 1.24 -> 2.14, colon_splenic
+  /// std 0.0069 -> 0.0153), so they are kept to the polishing.
+  Polishing
+};
+
 /// What a refinement pass allocates that the next pass can reuse: its
 /// factorization (the factor's panels keep their capacity across patterns)
 /// and its Gauss-Newton triplets. A new solver and triplet list per pass
@@ -378,7 +421,8 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   const std::vector<int>& exteriorLoop, bool slideExteriorLoop,
   const std::vector<std::vector<int>>& holes, const std::vector<double>& holeTargets,
   const std::vector<std::vector<int>>& innerLoops, int maximumSteps, SparseOrdering ordering,
-  RefinementWorkspace& workspace, Eigen::MatrixXd& UV, const std::vector<bool>& frozen = {})
+  RefinementWorkspace& workspace, Eigen::MatrixXd& UV, const std::vector<bool>& frozen = {},
+  RefinementKind kind = RefinementKind::Standard)
 {
   const int nv = static_cast<int>(UV.rows());
   const Eigen::Index m = F.rows();
@@ -402,11 +446,25 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     const double h = length / static_cast<double>(std::max<std::size_t>(1, loop.size()));
     loopWeights.push_back(h > 0.0 ? LoopSmoothnessWeight / h : 0.0);
   }
+  // The polishing residual needs positive areas; a tangled map keeps the standard one.
+  const bool polishing =
+    kind == RefinementKind::Polishing && (SignedFaceAreas2D(UV, F).array() > 0.0).all();
   auto energy = [&](const Eigen::MatrixXd& X, int* nonPositive)
   {
     const Eigen::VectorXd areas = SignedFaceAreas2D(X, F);
     *nonPositive = static_cast<int>((areas.array() <= 0.0).count());
-    double sum = ((areas - targets).array() / targets.array()).square().sum();
+    double sum = 0.0;
+    if (polishing)
+    {
+      // a + 1/a - 2 = (sqrt(a) - 1/sqrt(a))^2; a non-positive face ends the comparison.
+      const Eigen::ArrayXd a = areas.array() / targets.array();
+      sum =
+        (a > 0.0).all() ? (a + a.inverse() - 2.0).sum() : std::numeric_limits<double>::infinity();
+    }
+    else
+    {
+      sum = ((areas - targets).array() / targets.array()).square().sum();
+    }
     for (std::size_t h = 0; h < holes.size(); ++h)
     {
       sum += holeResidual(X, h) * holeResidual(X, h);
@@ -522,15 +580,24 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     };
     for (Eigen::Index f = 0; f < m; ++f)
     {
-      const double residual = (areas(f) - targets(f)) / targets(f);
+      double residual = (areas(f) - targets(f)) / targets(f);
+      // d(residual)/d(area) times the target.
+      double slope = 1.0;
+      if (polishing)
+      {
+        const double a = areas(f) / targets(f);
+        const double root = std::sqrt(a);
+        residual = root - 1.0 / root;
+        slope = 0.5 * (a + 1.0) / (a * root);
+      }
       double g[6];
       int index[6];
       int count = 0;
       for (int c = 0; c < 3; ++c)
       {
         const int v = F(f, c), next = F(f, (c + 1) % 3), previous = F(f, (c + 2) % 3);
-        const double gx = 0.5 * (UV(next, 1) - UV(previous, 1)) / targets(f);
-        const double gy = 0.5 * (UV(previous, 0) - UV(next, 0)) / targets(f);
+        const double gx = slope * 0.5 * (UV(next, 1) - UV(previous, 1)) / targets(f);
+        const double gy = slope * 0.5 * (UV(previous, 0) - UV(next, 0)) / targets(f);
         if (fixed[v])
         {
           continue;
@@ -688,14 +755,26 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     // colon_rectosigmoid from 1,359 inverted faces to 104
     // (AlgorithmNotes-OMT.md).
     const bool holdFolds = nonPositive == 0;
+    Eigen::VectorXd damping = diagonal + holeDiagonal;
+    if (polishing)
+    {
+      for (int k = 0; k < nv; ++k)
+      {
+        if (!fixed[k] && !onCircle[k])
+        {
+          const double larger = std::max(damping(column[k]), damping(column[k] + 1));
+          damping(column[k]) = larger;
+          damping(column[k] + 1) = larger;
+        }
+      }
+    }
     bool improved = false;
     for (int attempt = 0; attempt < 12 && !improved; ++attempt)
     {
       std::copy(offDiagonalValues.begin(), offDiagonalValues.end(), H.valuePtr());
       for (int i = 0; i < unknowns; ++i)
       {
-        H.valuePtr()[H.outerIndexPtr()[i]] =
-          diagonal(i) + lambda * (diagonal(i) + holeDiagonal(i)) + 1e-12 * scale;
+        H.valuePtr()[H.outerIndexPtr()[i]] = diagonal(i) + lambda * damping(i) + 1e-12 * scale;
       }
       if (!solver.Factorize(H).Ok())
       {
@@ -1612,6 +1691,28 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
       const int more =
         RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets, innerLoops,
           faceAreaRefinementSteps, options.RefinementOrdering, refinementWorkspaces[0], uv, frozen);
+      steps += more;
+      if (more == 0)
+      {
+        break;
+      }
+    }
+    for (int round = 0; round < PolishRounds && faceAreaRefinementSteps > 0; ++round)
+    {
+      const Eigen::ArrayXd ratio = SignedFaceAreas2D(uv, mesh3d.F).array() / faceTargets.array();
+      const double std = std::sqrt((ratio - ratio.mean()).square().mean());
+      const double within = ((ratio - 1.0).abs() <= 0.1).cast<double>().mean();
+      if (!(ratio.minCoeff() > 0.0) ||
+        (std <= TargetAreaRatioStd && ratio.maxCoeff() <= TargetAreaRatioMax &&
+          within >= TargetFractionWithin10Percent))
+      {
+        break;
+      }
+      const std::vector<bool> frozen = FrozenOutsideFaces(mesh3d.F, rings, PolishRings,
+        [&](Eigen::Index f) { return std::abs(ratio(f) - 1.0) > 0.1; });
+      const int more = RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets,
+        innerLoops, PolishSteps, options.RefinementOrdering, refinementWorkspaces[0], uv, frozen,
+        RefinementKind::Polishing);
       steps += more;
       if (more == 0)
       {

@@ -26,18 +26,31 @@ namespace
 {
 using omtparam_testing::FieldValue;
 
-/// Meshes on which stage 2 does not meet the area-ratio targets yet, with the
-/// measured cause. The transport's convergence and the absence of inverted
-/// faces and holes are asserted on them too; the area-ratio figures are
-/// reported as skipped (with their figures), never as passing. Once a fix
-/// makes one meet every target the test asserts it like the others.
-const std::map<std::string, std::string>& KnownDefects()
+/// A mesh on which stage 2 does not meet the area-ratio targets yet: the
+/// measured cause, and ceilings a little above its measured figures, so a
+/// change that makes it worse fails instead of skipping.
+struct KnownDefect
 {
-  static const std::map<std::string, std::string> defects = {
+  std::string Cause;
+  double MaximumStd = 0.0;
+  double MaximumRatio = 0.0;
+  double MinimumWithin10Percent = 0.0;
+};
+
+/// The transport's convergence, the absence of inverted faces and holes and
+/// the ceilings are asserted on these meshes too; the area-ratio targets are
+/// reported as skipped (with the figures), never as passing. Once a fix makes
+/// one meet every target the test asserts it like the others.
+const std::map<std::string, KnownDefect>& KnownDefects()
+{
+  static const std::map<std::string, KnownDefect> defects = {
     { "colon_rectosigmoid_gca00060.vtp",
-      "a tube closed at one end: from the radial area start (its rim respaced) the transport "
-      "converges and the foldover-free untangling leaves no inverted face, but the refinement "
-      "stalls in the thin rings near the open end (std ~0.16, max ~17, 85 % within 10 %)" },
+      { "a tube closed at one end: from the radial area start (its rim respaced) the transport "
+        "converges, the foldover-free untangling leaves no inverted face and the polishing "
+        "passes take std 0.164 -> 0.063, but the thin rings near the open end stay uneven "
+        "(max 2.6, 92 % within 10 %)",
+        // Measured 2026-12-24: std 0.0627, max 2.63, 92.1 % within.
+        0.075, 3.2, 0.90 } },
   };
   return defects;
 }
@@ -88,10 +101,17 @@ TEST_P(RealMeshOMT, MeetsTheAreaTargets)
   EXPECT_LE(FieldValue(output, "OMTMaxRelativeAreaError"), area->GetTolerance());
   EXPECT_EQ(FieldValue(output, "InvertedFaces"), 0.0);
   EXPECT_EQ(FieldValue(output, "InvertedHoles"), 0.0);
-  if (known != KnownDefects().end() && !meetsTargets && !HasFailure())
+  if (known != KnownDefects().end() && !meetsTargets)
   {
-    GTEST_SKIP() << "known defect, not fixed yet: " << known->second << " (" << figures.str()
-                 << ")";
+    EXPECT_LE(FieldValue(output, "AreaRatioStd"), known->second.MaximumStd);
+    EXPECT_LE(FieldValue(output, "AreaRatioMax"), known->second.MaximumRatio);
+    EXPECT_GE(FieldValue(output, "AreaRatioWithin10Percent"), known->second.MinimumWithin10Percent);
+    if (!HasFailure())
+    {
+      GTEST_SKIP() << "known defect, not fixed yet: " << known->second.Cause << " ("
+                   << figures.str() << ")";
+    }
+    return;
   }
   EXPECT_LE(FieldValue(output, "AreaRatioStd"), 0.04);
   EXPECT_LE(FieldValue(output, "AreaRatioMax"), 2.0);
