@@ -1699,17 +1699,18 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
     }
     for (int round = 0; round < PolishRounds && faceAreaRefinementSteps > 0; ++round)
     {
-      const Eigen::ArrayXd ratio = SignedFaceAreas2D(uv, mesh3d.F).array() / faceTargets.array();
-      const double std = std::sqrt((ratio - ratio.mean()).square().mean());
-      const double within = ((ratio - 1.0).abs() <= 0.1).cast<double>().mean();
-      if (!(ratio.minCoeff() > 0.0) ||
-        (std <= TargetAreaRatioStd && ratio.maxCoeff() <= TargetAreaRatioMax &&
-          within >= TargetFractionWithin10Percent))
+      // Against the refinement's targets, which carry the importance weights.
+      AreaRatioStatistics ratios;
+      ratios.AreaRatio = (SignedFaceAreas2D(uv, mesh3d.F).array() / faceTargets.array()).matrix();
+      SummarizeAreaRatios(&ratios);
+      if (!(ratios.Min > 0.0) ||
+        (ratios.Std <= TargetAreaRatioStd && ratios.Max <= TargetAreaRatioMax &&
+          ratios.FractionWithin10Percent >= TargetFractionWithin10Percent))
       {
         break;
       }
       const std::vector<bool> frozen = FrozenOutsideFaces(mesh3d.F, rings, PolishRings,
-        [&](Eigen::Index f) { return std::abs(ratio(f) - 1.0) > 0.1; });
+        [&](Eigen::Index f) { return std::abs(ratios.AreaRatio(f) - 1.0) > 0.1; });
       const int more = RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets,
         innerLoops, PolishSteps, options.RefinementOrdering, refinementWorkspaces[0], uv, frozen,
         RefinementKind::Polishing);

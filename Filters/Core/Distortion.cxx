@@ -64,19 +64,24 @@ void ComputeAreaRatioStatistics(const Eigen::MatrixXd& V, const Eigen::MatrixXd&
   const Eigen::Index m = F.rows();
   *statistics = AreaRatioStatistics();
   statistics->AreaRatio.resize(m);
-  int within = 0;
   for (Eigen::Index f = 0; f < m; ++f)
   {
-    const double ratio = areas3d(f) > 0.0 ? (areas2d(f) / total2d) / (areas3d(f) / total3d) : 1.0;
-    statistics->AreaRatio(f) = ratio;
+    statistics->AreaRatio(f) =
+      areas3d(f) > 0.0 ? (areas2d(f) / total2d) / (areas3d(f) / total3d) : 1.0;
     statistics->InvertedFaces += areas2d(f) <= 0.0 ? 1 : 0;
-    within += (ratio >= 0.9 && ratio <= 1.1) ? 1 : 0;
   }
+  SummarizeAreaRatios(statistics);
+}
+
+void SummarizeAreaRatios(AreaRatioStatistics* statistics)
+{
+  const Eigen::VectorXd& ratio = statistics->AreaRatio;
+  const Eigen::Index m = ratio.size();
   if (m == 0)
   {
     return;
   }
-  const Eigen::VectorXd& ratio = statistics->AreaRatio;
+  const Eigen::Index within = (ratio.array() >= 0.9 && ratio.array() <= 1.1).count();
   statistics->Min = ratio.minCoeff();
   statistics->Max = ratio.maxCoeff();
   statistics->Mean = ratio.mean();

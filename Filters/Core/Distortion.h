@@ -28,6 +28,12 @@ struct AreaRatioStatistics
   int InvertedFaces = 0;
 };
 
+/// Min, Max, Mean, Std and FractionWithin10Percent of statistics->AreaRatio,
+/// whatever the ratios are taken against (AreaRatio and InvertedFaces are
+/// left as they are).
+///   statistics  in: AreaRatio (#F); out: the figures above
+void SummarizeAreaRatios(AreaRatioStatistics* statistics);
+
 /// Per-face area ratio of a planar map and its statistics.
 ///   V  #V by 2 or 3 reference positions, UV  #V by 2 map, F  #F by 3
 ///   statistics  output
