@@ -80,6 +80,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -895,6 +896,88 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   return accepted;
 }
 
+/// The two halves of a split pass and its seam (RefineFaceAreasInHalves).
+struct DiskHalves
+{
+  /// Per half, #V flags of the vertices it holds: the other half's, the
+  /// seam's and those the whole pass holds.
+  std::vector<bool> FrozenInHalf[2];
+  /// #V flags of the vertices the seam pass holds: all but the movable ones
+  /// within LocalPassRings rings of the seam.
+  std::vector<bool> FrozenOutsideSeam;
+};
+
+/// Splits the movable vertices at the median of their coordinate `axis`;
+/// each inner loop goes wholly into the half of its centroid. The seam is
+/// every vertex of the lower half with a neighbour in the upper one, so no
+/// face has movable vertices in both halves.
+///   F  #F by 3, UV  #V by 2, axis  0 or 1
+///   coordinates  the movable vertices' coordinates `axis` (reordered here)
+///   movable  v -> whether v may move in the whole pass
+///   innerLoops  every inner loop, vertexRings  VertexRings(#V, F)
+DiskHalves SplitDiskInHalves(const Eigen::MatrixXi& F, const Eigen::MatrixXd& UV, int axis,
+  std::vector<double>& coordinates, const std::function<bool(int)>& movable,
+  const std::vector<std::vector<int>>& innerLoops, const std::vector<std::vector<int>>& vertexRings)
+{
+  const int nv = static_cast<int>(UV.rows());
+  DiskHalves halves;
+  const auto middle = coordinates.begin() + static_cast<std::ptrdiff_t>(coordinates.size() / 2);
+  std::nth_element(coordinates.begin(), middle, coordinates.end());
+  const double median = *middle;
+  std::vector<int> half(static_cast<std::size_t>(nv));
+  for (int v = 0; v < nv; ++v)
+  {
+    half[static_cast<std::size_t>(v)] = UV(v, axis) < median ? 0 : 1;
+  }
+  for (const std::vector<int>& loop : innerLoops)
+  {
+    double sum = 0.0;
+    for (int v : loop)
+    {
+      sum += UV(v, axis);
+    }
+    const int loopHalf = sum < median * static_cast<double>(loop.size()) ? 0 : 1;
+    for (int v : loop)
+    {
+      half[static_cast<std::size_t>(v)] = loopHalf;
+    }
+  }
+  std::vector<bool> seam(static_cast<std::size_t>(nv), false);
+  for (int v = 0; v < nv; ++v)
+  {
+    if (half[static_cast<std::size_t>(v)] != 0)
+    {
+      continue;
+    }
+    for (int u : vertexRings[static_cast<std::size_t>(v)])
+    {
+      seam[static_cast<std::size_t>(v)] =
+        seam[static_cast<std::size_t>(v)] || half[static_cast<std::size_t>(u)] == 1;
+    }
+  }
+  for (int h = 0; h < 2; ++h)
+  {
+    halves.FrozenInHalf[h].resize(static_cast<std::size_t>(nv));
+    for (int v = 0; v < nv; ++v)
+    {
+      halves.FrozenInHalf[h][static_cast<std::size_t>(v)] =
+        !movable(v) || half[static_cast<std::size_t>(v)] != h || seam[static_cast<std::size_t>(v)];
+    }
+  }
+  halves.FrozenOutsideSeam = FrozenOutsideFaces(F, vertexRings, LocalPassRings,
+    [&](Eigen::Index f)
+    {
+      return seam[static_cast<std::size_t>(F(f, 0))] || seam[static_cast<std::size_t>(F(f, 1))] ||
+        seam[static_cast<std::size_t>(F(f, 2))];
+    });
+  for (int v = 0; v < nv; ++v)
+  {
+    halves.FrozenOutsideSeam[static_cast<std::size_t>(v)] =
+      halves.FrozenOutsideSeam[static_cast<std::size_t>(v)] || !movable(v);
+  }
+  return halves;
+}
+
 /// A refinement pass (RefineFaceAreas) in three parts: the two halves of the
 /// disk on either side of the median of coordinate `axis`, concurrently on
 /// two threads, each with the other half and the seam between them frozen,
@@ -947,51 +1030,10 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
     return RefineFaceAreas(F, targets, exteriorLoop, slideExteriorLoop, holes, holeTargets,
       innerLoops, maximumSteps, ordering, workspaces[0], UV, frozen);
   }
-  const auto middle = coordinates.begin() + static_cast<std::ptrdiff_t>(coordinates.size() / 2);
-  std::nth_element(coordinates.begin(), middle, coordinates.end());
-  const double median = *middle;
-  std::vector<int> half(static_cast<std::size_t>(nv));
-  for (int v = 0; v < nv; ++v)
-  {
-    half[static_cast<std::size_t>(v)] = UV(v, axis) < median ? 0 : 1;
-  }
-  for (const std::vector<int>& loop : innerLoops)
-  {
-    double sum = 0.0;
-    for (int v : loop)
-    {
-      sum += UV(v, axis);
-    }
-    const int loopHalf = sum < median * static_cast<double>(loop.size()) ? 0 : 1;
-    for (int v : loop)
-    {
-      half[static_cast<std::size_t>(v)] = loopHalf;
-    }
-  }
-  std::vector<bool> seam(static_cast<std::size_t>(nv), false);
-  for (int v = 0; v < nv; ++v)
-  {
-    if (half[static_cast<std::size_t>(v)] != 0)
-    {
-      continue;
-    }
-    for (int u : vertexRings[static_cast<std::size_t>(v)])
-    {
-      seam[static_cast<std::size_t>(v)] =
-        seam[static_cast<std::size_t>(v)] || half[static_cast<std::size_t>(u)] == 1;
-    }
-  }
-  std::vector<bool> frozenInHalf[2];
+  const DiskHalves halves =
+    SplitDiskInHalves(F, UV, axis, coordinates, movable, innerLoops, vertexRings);
+  const std::vector<bool>* frozenInHalf = halves.FrozenInHalf;
   Eigen::MatrixXd halfUV[2] = { UV, UV };
-  for (int h = 0; h < 2; ++h)
-  {
-    frozenInHalf[h].resize(static_cast<std::size_t>(nv));
-    for (int v = 0; v < nv; ++v)
-    {
-      frozenInHalf[h][static_cast<std::size_t>(v)] =
-        !movable(v) || half[static_cast<std::size_t>(v)] != h || seam[static_cast<std::size_t>(v)];
-    }
-  }
   int steps[2] = { 0, 0 };
   auto refineHalf = [&](int h)
   {
@@ -1012,20 +1054,9 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
       }
     }
   }
-  std::vector<bool> frozenOutsideSeam = FrozenOutsideFaces(F, vertexRings, LocalPassRings,
-    [&](Eigen::Index f)
-    {
-      return seam[static_cast<std::size_t>(F(f, 0))] || seam[static_cast<std::size_t>(F(f, 1))] ||
-        seam[static_cast<std::size_t>(F(f, 2))];
-    });
-  for (int v = 0; v < nv; ++v)
-  {
-    frozenOutsideSeam[static_cast<std::size_t>(v)] =
-      frozenOutsideSeam[static_cast<std::size_t>(v)] || !movable(v);
-  }
   return std::max(steps[0], steps[1]) +
     RefineFaceAreas(F, targets, exteriorLoop, slideExteriorLoop, holes, holeTargets, innerLoops,
-      maximumSteps, ordering, workspaces[0], UV, frozenOutsideSeam);
+      maximumSteps, ordering, workspaces[0], UV, halves.FrozenOutsideSeam);
 }
 
 /// The untangling (UntangleInvertedFaces) stops once its moving region has
