@@ -66,6 +66,7 @@
 #include "AreaPreservingMap.h"
 
 #include "Distortion.h"
+#include "FaceAreaNewton.h"
 #include "FoldoverFreeUntangling.h"
 #include "MeshTopology.h"
 #include "SparseSolver.h"
@@ -320,44 +321,31 @@ constexpr int SplitRefinementVertices = 4000;
 /// 1 % over and splits with none.
 constexpr double SplitRefinementTangledFaces = 0.05;
 
-/// Issue 4's quality targets of the per-face area ratio: the polishing
-/// passes (below) run only while a map misses one of them.
+/// Issue 4's quality targets of the per-face area ratio: the Newton phase
+/// (below) runs only while a map misses one of them.
 constexpr double TargetAreaRatioStd = 0.04;
 constexpr double TargetAreaRatioMax = 2.0;
 constexpr double TargetFractionWithin10Percent = 0.95;
 
-/// Polishing passes after the extra passes, on an embedding that still
-/// misses a target: at most PolishRounds passes of PolishSteps steps, each
-/// over the vertices within PolishRings rings of the faces more than 10 %
-/// off their targets, with RefinementKind::Polishing. Only
-/// colon_rectosigmoid gets there (every other real mesh meets the targets
-/// before). Measured on it (CLI, 2026-12-24; rings, steps, rounds -> std,
-/// max, within +-10 %, s): none 0.164, 17.5, 85.2 %, 5.8; 1, 60, 4 ->
-/// 0.063, 2.63, 92.1 %, 8.6; 3, 60, 4 -> 0.056, 3.36, 94.5 %, 10.5 (too
-/// close to CGAL Iterative_authalic's 20.6 s / 2); 1, 30, 2 -> 0.18, 46,
-/// 91.4 %, 7.6 (AlgorithmNotes-OMT.md, "Polishing passes").
-constexpr int PolishRounds = 4;
-constexpr int PolishSteps = 60;
-constexpr int PolishRings = 1;
-
-/// What a refinement pass minimizes and how it damps its steps (RefineFaceAreas).
-enum class RefinementKind
-{
-  /// The relative residuals r_f = (A_f - T_f) / T_f, each unknown damped by
-  /// its own Gauss-Newton diagonal (Marquardt).
-  Standard,
-  /// For the polishing passes (PolishRounds), from an embedding: the
-  /// residual sqrt(a_f) - 1 / sqrt(a_f) of the area ratio a_f = A_f / T_f,
-  /// whose square a_f + 1 / a_f - 2 grows without bound as a face collapses
-  /// (the standard residual stays at most 1 there, and faces at 1e-8 to
-  /// 1e-13 of their targets stayed jammed), and both unknowns of a free
-  /// vertex damped by the larger of their two diagonals (per unknown, a
-  /// vertex of faces stretched a hundredfold along the circle is damped
-  /// little along them, and its steps ran far). Each alone broke targets on
-  /// other meshes in the standard passes (brain max 1.24 -> 2.14, colon_splenic
-  /// std 0.0069 -> 0.0153), so they are kept to the polishing.
-  Polishing
-};
+/// The Newton phase after the extra passes, on an embedding that still misses
+/// a target: projected Newton steps on the face areas (MinimizeFaceAreaEnergy,
+/// FaceAreaNewton.h), in chunks of NewtonChunkSteps steps on the two halves
+/// of the disk at once and NewtonSeamSteps on their seam, the split axis
+/// alternating, at most NewtonMaximumChunks chunks, until the map meets the
+/// targets with the margin NewtonTargetMargin (std and max at most that
+/// fraction of theirs, the share within +-10 % half a percent over: the
+/// report takes its ratios against the 3-D areas, the refinement against
+/// targets scaled to the exterior polygon). Only colon_rectosigmoid gets
+/// there: every other real mesh meets the targets before. Measured on it
+/// (CLI, 2026-12-24): the Gauss-Newton polishing passes this replaces ended
+/// at std 0.063, max 2.63, 92.1 % within +-10 % in 8.6 s; whole-mesh Newton
+/// steps reached the targets after 60 steps (99 ms each, 13.7 s); in halves
+/// (chunks 15 + 3) after 5 chunks, 8.9 s (AlgorithmNotes-OMT.md,
+/// "Projected Newton").
+constexpr int NewtonChunkSteps = 15;
+constexpr int NewtonSeamSteps = 3;
+constexpr int NewtonMaximumChunks = 8;
+constexpr double NewtonTargetMargin = 0.975;
 
 /// What a refinement pass allocates that the next pass can reuse: its
 /// factorization (the factor's panels keep their capacity across patterns)
@@ -422,8 +410,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
   const std::vector<int>& exteriorLoop, bool slideExteriorLoop,
   const std::vector<std::vector<int>>& holes, const std::vector<double>& holeTargets,
   const std::vector<std::vector<int>>& innerLoops, int maximumSteps, SparseOrdering ordering,
-  RefinementWorkspace& workspace, Eigen::MatrixXd& UV, const std::vector<bool>& frozen = {},
-  RefinementKind kind = RefinementKind::Standard)
+  RefinementWorkspace& workspace, Eigen::MatrixXd& UV, const std::vector<bool>& frozen = {})
 {
   const int nv = static_cast<int>(UV.rows());
   const Eigen::Index m = F.rows();
@@ -447,25 +434,11 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     const double h = length / static_cast<double>(std::max<std::size_t>(1, loop.size()));
     loopWeights.push_back(h > 0.0 ? LoopSmoothnessWeight / h : 0.0);
   }
-  // The polishing residual needs positive areas; a tangled map keeps the standard one.
-  const bool polishing =
-    kind == RefinementKind::Polishing && (SignedFaceAreas2D(UV, F).array() > 0.0).all();
   auto energy = [&](const Eigen::MatrixXd& X, int* nonPositive)
   {
     const Eigen::VectorXd areas = SignedFaceAreas2D(X, F);
     *nonPositive = static_cast<int>((areas.array() <= 0.0).count());
-    double sum = 0.0;
-    if (polishing)
-    {
-      // a + 1/a - 2 = (sqrt(a) - 1/sqrt(a))^2; a non-positive face ends the comparison.
-      const Eigen::ArrayXd a = areas.array() / targets.array();
-      sum =
-        (a > 0.0).all() ? (a + a.inverse() - 2.0).sum() : std::numeric_limits<double>::infinity();
-    }
-    else
-    {
-      sum = ((areas - targets).array() / targets.array()).square().sum();
-    }
+    double sum = ((areas - targets).array() / targets.array()).square().sum();
     for (std::size_t h = 0; h < holes.size(); ++h)
     {
       sum += holeResidual(X, h) * holeResidual(X, h);
@@ -581,24 +554,15 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     };
     for (Eigen::Index f = 0; f < m; ++f)
     {
-      double residual = (areas(f) - targets(f)) / targets(f);
-      // d(residual)/d(area) times the target.
-      double slope = 1.0;
-      if (polishing)
-      {
-        const double a = areas(f) / targets(f);
-        const double root = std::sqrt(a);
-        residual = root - 1.0 / root;
-        slope = 0.5 * (a + 1.0) / (a * root);
-      }
+      const double residual = (areas(f) - targets(f)) / targets(f);
       double g[6];
       int index[6];
       int count = 0;
       for (int c = 0; c < 3; ++c)
       {
         const int v = F(f, c), next = F(f, (c + 1) % 3), previous = F(f, (c + 2) % 3);
-        const double gx = slope * 0.5 * (UV(next, 1) - UV(previous, 1)) / targets(f);
-        const double gy = slope * 0.5 * (UV(previous, 0) - UV(next, 0)) / targets(f);
+        const double gx = 0.5 * (UV(next, 1) - UV(previous, 1)) / targets(f);
+        const double gy = 0.5 * (UV(previous, 0) - UV(next, 0)) / targets(f);
         if (fixed[v])
         {
           continue;
@@ -756,19 +720,7 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     // colon_rectosigmoid from 1,359 inverted faces to 104
     // (AlgorithmNotes-OMT.md).
     const bool holdFolds = nonPositive == 0;
-    Eigen::VectorXd damping = diagonal + holeDiagonal;
-    if (polishing)
-    {
-      for (int k = 0; k < nv; ++k)
-      {
-        if (!fixed[k] && !onCircle[k])
-        {
-          const double larger = std::max(damping(column[k]), damping(column[k] + 1));
-          damping(column[k]) = larger;
-          damping(column[k] + 1) = larger;
-        }
-      }
-    }
+    const Eigen::VectorXd damping = diagonal + holeDiagonal;
     bool improved = false;
     for (int attempt = 0; attempt < 12 && !improved; ++attempt)
     {
@@ -1057,6 +1009,102 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
   return std::max(steps[0], steps[1]) +
     RefineFaceAreas(F, targets, exteriorLoop, slideExteriorLoop, holes, holeTargets, innerLoops,
       maximumSteps, ordering, workspaces[0], UV, halves.FrozenOutsideSeam);
+}
+
+/// Whether a map meets the area targets (TargetAreaRatioStd and the others)
+/// with a margin: std and max at most `margin` of theirs, the share within
+/// +-10 % (1 - margin) / 5 over; the ratios taken against `targets`.
+bool MeetsAreaTargets(const Eigen::MatrixXd& UV, const Eigen::MatrixXi& F,
+  const Eigen::VectorXd& targets, double margin)
+{
+  AreaRatioStatistics ratios;
+  ratios.AreaRatio = (SignedFaceAreas2D(UV, F).array() / targets.array()).matrix();
+  SummarizeAreaRatios(&ratios);
+  return ratios.Min > 0.0 && ratios.Std <= margin * TargetAreaRatioStd &&
+    ratios.Max <= margin * TargetAreaRatioMax &&
+    ratios.FractionWithin10Percent >= TargetFractionWithin10Percent + 0.2 * (1.0 - margin);
+}
+
+/// The Newton phase (NewtonChunkSteps): projected Newton on the face areas of
+/// an embedding that misses the area targets, in chunks of the two halves at
+/// once (SplitDiskInHalves, the axis alternating) and their seam. Each half
+/// factorizes a third of the flops of the whole (as in
+/// RefineFaceAreasInHalves); measured on colon_rectosigmoid, the halves
+/// reach the targets in 3.1 s where whole-mesh steps took 5.9 s.
+///   F  #F by 3, targets  #F, movable and onCircle  #V flags (MinimizeFaceAreaEnergy)
+///   innerLoops  every inner loop, vertexRings  VertexRings(#V, F)
+///   options  NumberOfThreads (1: the halves one after the other, same result)
+///   UV  #V by 2 embedding, refined in place
+///   returns the Newton steps (the longer half's plus the seam's, per chunk)
+int MinimizeFaceAreaEnergyInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
+  const std::vector<bool>& movable, const std::vector<bool>& onCircle,
+  const std::vector<std::vector<int>>& innerLoops, const std::vector<std::vector<int>>& vertexRings,
+  const OMTOptions& options, Eigen::MatrixXd& UV)
+{
+  const int nv = static_cast<int>(UV.rows());
+  auto done = [&](const Eigen::MatrixXd& X)
+  { return MeetsAreaTargets(X, F, targets, NewtonTargetMargin); };
+  if ((SignedFaceAreas2D(UV, F).array() <= 0.0).any() || done(UV))
+  {
+    return 0;
+  }
+  FaceAreaNewtonOptions halfOptions;
+  halfOptions.MaximumIterations = NewtonChunkSteps;
+  FaceAreaNewtonOptions seamOptions = halfOptions;
+  seamOptions.MaximumIterations = NewtonSeamSteps;
+  int steps = 0;
+  for (int chunk = 0; chunk < NewtonMaximumChunks; ++chunk)
+  {
+    std::vector<double> coordinates;
+    for (int v = 0; v < nv; ++v)
+    {
+      if (movable[static_cast<std::size_t>(v)])
+      {
+        coordinates.push_back(UV(v, chunk % 2));
+      }
+    }
+    const DiskHalves halves = SplitDiskInHalves(
+      F, UV, chunk % 2, coordinates,
+      [&](int v) { return static_cast<bool>(movable[static_cast<std::size_t>(v)]); }, innerLoops,
+      vertexRings);
+    Eigen::MatrixXd halfUV[2] = { UV, UV };
+    FaceAreaNewtonResult halfResults[2];
+    auto minimizeHalf = [&](int h)
+    {
+      std::vector<bool> halfMovable(halves.FrozenInHalf[h].size());
+      for (std::size_t v = 0; v < halfMovable.size(); ++v)
+      {
+        halfMovable[v] = !halves.FrozenInHalf[h][v];
+      }
+      halfResults[h] =
+        MinimizeFaceAreaEnergy(F, targets, halfMovable, onCircle, halfOptions, halfUV[h]);
+    };
+    RunPair(
+      options.NumberOfThreads != 1 && HardwareThreads() > 1, [&]() { minimizeHalf(0); },
+      [&]() { minimizeHalf(1); });
+    // No face has movable vertices in both halves: each keeps its half's area.
+    for (int v = 0; v < nv; ++v)
+    {
+      for (int h = 0; h < 2; ++h)
+      {
+        if (!halves.FrozenInHalf[h][static_cast<std::size_t>(v)])
+        {
+          UV.row(v) = halfUV[h].row(v);
+        }
+      }
+    }
+    std::vector<bool> seamMovable(halves.FrozenOutsideSeam);
+    seamMovable.flip();
+    const FaceAreaNewtonResult seam =
+      MinimizeFaceAreaEnergy(F, targets, seamMovable, onCircle, seamOptions, UV, done);
+    steps += std::max(halfResults[0].Iterations, halfResults[1].Iterations) + seam.Iterations;
+    // Met, or stalled: a chunk that lowers E by less than 0.1 % ends it.
+    if (done(UV) || !(seam.FinalEnergy < 0.999 * halfResults[0].InitialEnergy))
+    {
+      break;
+    }
+  }
+  return steps;
 }
 
 /// The untangling (UntangleInvertedFaces) stops once its moving region has
@@ -1728,28 +1776,22 @@ Status ComputeAreaPreservingMap(const TriangleMesh& mesh3d, const Eigen::MatrixX
         break;
       }
     }
-    for (int round = 0; round < PolishRounds && faceAreaRefinementSteps > 0; ++round)
+    if (faceAreaRefinementSteps > 0)
     {
-      // Against the refinement's targets, which carry the importance weights.
-      AreaRatioStatistics ratios;
-      ratios.AreaRatio = (SignedFaceAreas2D(uv, mesh3d.F).array() / faceTargets.array()).matrix();
-      SummarizeAreaRatios(&ratios);
-      if (!(ratios.Min > 0.0) ||
-        (ratios.Std <= TargetAreaRatioStd && ratios.Max <= TargetAreaRatioMax &&
-          ratios.FractionWithin10Percent >= TargetFractionWithin10Percent))
+      std::vector<bool> movable(static_cast<std::size_t>(nv)),
+        onCircle(static_cast<std::size_t>(nv), false);
+      for (int k : circle)
       {
-        break;
+        onCircle[static_cast<std::size_t>(k)] = true;
       }
-      const std::vector<bool> frozen = FrozenOutsideFaces(mesh3d.F, rings, PolishRings,
-        [&](Eigen::Index f) { return std::abs(ratios.AreaRatio(f) - 1.0) > 0.1; });
-      const int more = RefineFaceAreas(mesh3d.F, faceTargets, circle, true, holes, holeTargets,
-        innerLoops, PolishSteps, options.RefinementOrdering, refinementWorkspaces[0], uv, frozen,
-        RefinementKind::Polishing);
-      steps += more;
-      if (more == 0)
+      // Inner loops stay where they are, and with them the holes' areas.
+      for (int v = 0; v < nv; ++v)
       {
-        break;
+        movable[static_cast<std::size_t>(v)] =
+          !onBoundary[v] || onCircle[static_cast<std::size_t>(v)];
       }
+      steps += MinimizeFaceAreaEnergyInHalves(
+        mesh3d.F, faceTargets, movable, onCircle, innerLoops, rings, options, uv);
     }
     return steps;
   };

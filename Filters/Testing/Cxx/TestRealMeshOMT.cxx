@@ -18,42 +18,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <map>
 #include <sstream>
 #include <string>
 
 namespace
 {
 using omtparam_testing::FieldValue;
-
-/// A mesh on which stage 2 does not meet the area-ratio targets yet: the
-/// measured cause, and ceilings a little above its measured figures, so a
-/// change that makes it worse fails instead of skipping.
-struct KnownDefect
-{
-  std::string Cause;
-  double MaximumStd = 0.0;
-  double MaximumRatio = 0.0;
-  double MinimumWithin10Percent = 0.0;
-};
-
-/// The transport's convergence, the absence of inverted faces and holes and
-/// the ceilings are asserted on these meshes too; the area-ratio targets are
-/// reported as skipped (with the figures), never as passing. Once a fix makes
-/// one meet every target the test asserts it like the others.
-const std::map<std::string, KnownDefect>& KnownDefects()
-{
-  static const std::map<std::string, KnownDefect> defects = {
-    { "colon_rectosigmoid_gca00060.vtp",
-      { "a tube closed at one end: from the radial area start (its rim respaced) the transport "
-        "converges, the foldover-free untangling leaves no inverted face and the polishing "
-        "passes take std 0.164 -> 0.063, but the thin rings near the open end stay uneven "
-        "(max 2.6, 92 % within 10 %)",
-        // Measured 2026-12-24: std 0.0627, max 2.63, 92.1 % within.
-        0.075, 3.2, 0.90 } },
-  };
-  return defects;
-}
 
 class RealMeshOMT : public ::testing::TestWithParam<std::string>
 {
@@ -77,7 +47,6 @@ TEST_P(RealMeshOMT, MeetsTheAreaTargets)
   area->Update();
   vtkPolyData* output = area->GetOutput();
 
-  const auto known = KnownDefects().find(name);
   std::ostringstream figures;
   const bool ok = area->GetStatus() == vtkParameterizationFilter::StatusOk;
   figures << "status " << area->GetStatus() << " " << area->GetStatusMessage() << "; Newton steps "
@@ -91,28 +60,11 @@ TEST_P(RealMeshOMT, MeetsTheAreaTargets)
           << FieldValue(output, "HoleOutlineLargestTurn") << "), "
           << FieldValue(output, "OMTSeconds") << " s";
   std::cout << name << ": " << figures.str() << "\n";
-  const bool meetsTargets = ok && FieldValue(output, "OMTIterations") <= 50 &&
-    FieldValue(output, "OMTMaxRelativeAreaError") <= area->GetTolerance() &&
-    FieldValue(output, "InvertedFaces") == 0 && FieldValue(output, "InvertedHoles") == 0 &&
-    FieldValue(output, "AreaRatioStd") <= 0.04 && FieldValue(output, "AreaRatioMax") <= 2.0 &&
-    FieldValue(output, "AreaRatioWithin10Percent") >= 0.95;
   ASSERT_TRUE(ok) << area->GetStatusMessage();
   EXPECT_LE(FieldValue(output, "OMTIterations"), 50);
   EXPECT_LE(FieldValue(output, "OMTMaxRelativeAreaError"), area->GetTolerance());
   EXPECT_EQ(FieldValue(output, "InvertedFaces"), 0.0);
   EXPECT_EQ(FieldValue(output, "InvertedHoles"), 0.0);
-  if (known != KnownDefects().end() && !meetsTargets)
-  {
-    EXPECT_LE(FieldValue(output, "AreaRatioStd"), known->second.MaximumStd);
-    EXPECT_LE(FieldValue(output, "AreaRatioMax"), known->second.MaximumRatio);
-    EXPECT_GE(FieldValue(output, "AreaRatioWithin10Percent"), known->second.MinimumWithin10Percent);
-    if (!HasFailure())
-    {
-      GTEST_SKIP() << "known defect, not fixed yet: " << known->second.Cause << " ("
-                   << figures.str() << ")";
-    }
-    return;
-  }
   EXPECT_LE(FieldValue(output, "AreaRatioStd"), 0.04);
   EXPECT_LE(FieldValue(output, "AreaRatioMax"), 2.0);
   EXPECT_GE(FieldValue(output, "AreaRatioWithin10Percent"), 0.95);
