@@ -53,10 +53,12 @@
 // cannot turn, because a whole cluster must move at once, go to the
 // foldover-free energy of Garanzha et al. (UntangleFoldoverFree) over the
 // rings around them: colon_rectosigmoid's 16 (its rim). On that mesh the
-// passes then stall short of the quality targets, with faces collapsed to
-// 1e-8 of their targets near the open end; a map that misses a target gets
-// polishing passes (PolishRounds) whose residual grows without bound as a
-// face collapses.
+// Gauss-Newton passes then stall short of the quality targets (faces
+// collapsed to 1e-8 of their targets near the open end, faces stretched
+// 80-fold along the rim); a map that misses a target gets projected Newton
+// steps on a barrier energy of the face areas (MinimizeFaceAreaEnergyInHalves,
+// FaceAreaNewton.h), which keep the second-order term the Gauss-Newton model
+// drops.
 //
 // Two cores. The refinement's two main passes run in two halves of the disk
 // at once, each with the other half frozen, then over a seam band between

@@ -53,8 +53,8 @@ JitteredDisk MakeJitteredDisk(double circleJitter)
   {
     if (d.OnCircle[static_cast<std::size_t>(k)])
     {
-      const double angle = std::atan2(flat(k, 1), flat(k, 0)) +
-        circleJitter * angularSpacing * unit(random);
+      const double angle =
+        std::atan2(flat(k, 1), flat(k, 0)) + circleJitter * angularSpacing * unit(random);
       d.UV.row(k) << std::cos(angle), std::sin(angle);
     }
     else
@@ -111,8 +111,8 @@ TEST(FaceAreaNewton, SlidesCircleVerticesAndHoldsTheRest)
   }
   const Eigen::MatrixXd start = d.UV;
   const double before = RatioStd(d.UV, d);
-  const FaceAreaNewtonResult result =
-    MinimizeFaceAreaEnergy(d.Mesh.F, d.Targets, d.OnCircle, d.OnCircle, FaceAreaNewtonOptions(), d.UV);
+  const FaceAreaNewtonResult result = MinimizeFaceAreaEnergy(
+    d.Mesh.F, d.Targets, d.OnCircle, d.OnCircle, FaceAreaNewtonOptions(), d.UV);
   const double after = RatioStd(d.UV, d);
   std::cout << "std " << before << " -> " << after << " in " << result.Iterations << " steps\n";
   EXPECT_LT(after, 0.2 * before);
@@ -136,8 +136,9 @@ TEST(FaceAreaNewton, StopsWhenDoneSaysSo)
   JitteredDisk d = MakeJitteredDisk(0.2);
   const std::vector<bool> movable(d.OnCircle.size(), true);
   int calls = 0;
-  const FaceAreaNewtonResult result = MinimizeFaceAreaEnergy(d.Mesh.F, d.Targets, movable,
-    d.OnCircle, FaceAreaNewtonOptions(), d.UV, [&](const Eigen::MatrixXd&) { return ++calls == 4; });
+  const FaceAreaNewtonResult result =
+    MinimizeFaceAreaEnergy(d.Mesh.F, d.Targets, movable, d.OnCircle, FaceAreaNewtonOptions(), d.UV,
+      [&](const Eigen::MatrixXd&) { return ++calls == 4; });
   EXPECT_EQ(calls, 4); // once before the first step, then after each
   EXPECT_EQ(result.Iterations, 3);
   EXPECT_LT(result.FinalEnergy, result.InitialEnergy);
