@@ -78,7 +78,9 @@ struct AreaPreservingResult
   int ReferenceIterations = 0;
   double MaxRelativeAreaError = 0.0;
   double SolverSeconds = 0.0;
-  /// Accepted Levenberg-Marquardt steps of the face-area refinement (see the .cxx).
+  /// Accepted Levenberg-Marquardt steps of the face-area refinement, plus the
+  /// projected Newton steps of a map that still misses the area targets
+  /// after them (FaceAreaNewton.h; see the .cxx).
   int RefinementSteps = 0;
   /// True when the reference problem of the bias correction did not converge
   /// (extremely compressed conformal maps) and the plain centroids were used.
@@ -113,7 +115,9 @@ constexpr double HoleAreaFloor = 0.1;
 ///         Documentation/AlgorithmNotes-OMT.md); 10 meets the quality targets
 ///         on the real meshes. Faces a placement leaves inverted are
 ///         untangled (1-ring kernel, then the foldover-free energy of
-///         FoldoverFreeUntangling.h) whatever this value.
+///         FoldoverFreeUntangling.h) whatever this value. With a positive
+///         value, a map that still misses the area targets after the
+///         refinement gets projected Newton steps (FaceAreaNewton.h).
 /// Returns Ok or the failure of the OMT solve (NotConverged states the residual),
 /// InvalidParameter for inconsistent arguments (including holes that would
 /// cover the whole disk).
