@@ -342,7 +342,7 @@ constexpr double TargetFractionWithin10Percent = 0.95;
 /// (CLI, 2026-12-24): the Gauss-Newton polishing passes this replaces ended
 /// at std 0.063, max 2.63, 92.1 % within +-10 % in 8.6 s; whole-mesh Newton
 /// steps reached the targets after 60 steps (99 ms each, 13.7 s); in halves
-/// (chunks 15 + 3) after 5 chunks, 8.9 s (AlgorithmNotes-OMT.md,
+/// (chunks 15 + 3) after 5 chunks, 8.7 s (AlgorithmNotes-OMT.md,
 /// "Projected Newton").
 constexpr int NewtonChunkSteps = 15;
 constexpr int NewtonSeamSteps = 3;
@@ -722,14 +722,14 @@ int RefineFaceAreas(const Eigen::MatrixXi& F, const Eigen::VectorXd& targets,
     // colon_rectosigmoid from 1,359 inverted faces to 104
     // (AlgorithmNotes-OMT.md).
     const bool holdFolds = nonPositive == 0;
-    const Eigen::VectorXd damping = diagonal + holeDiagonal;
     bool improved = false;
     for (int attempt = 0; attempt < 12 && !improved; ++attempt)
     {
       std::copy(offDiagonalValues.begin(), offDiagonalValues.end(), H.valuePtr());
       for (int i = 0; i < unknowns; ++i)
       {
-        H.valuePtr()[H.outerIndexPtr()[i]] = diagonal(i) + lambda * damping(i) + 1e-12 * scale;
+        H.valuePtr()[H.outerIndexPtr()[i]] =
+          diagonal(i) + lambda * (diagonal(i) + holeDiagonal(i)) + 1e-12 * scale;
       }
       if (!solver.Factorize(H).Ok())
       {
@@ -866,15 +866,22 @@ struct DiskHalves
 /// every vertex of the lower half with a neighbour in the upper one, so no
 /// face has movable vertices in both halves.
 ///   F  #F by 3, UV  #V by 2, axis  0 or 1
-///   coordinates  the movable vertices' coordinates `axis` (reordered here)
 ///   movable  v -> whether v may move in the whole pass
 ///   innerLoops  every inner loop, vertexRings  VertexRings(#V, F)
 DiskHalves SplitDiskInHalves(const Eigen::MatrixXi& F, const Eigen::MatrixXd& UV, int axis,
-  std::vector<double>& coordinates, const std::function<bool(int)>& movable,
-  const std::vector<std::vector<int>>& innerLoops, const std::vector<std::vector<int>>& vertexRings)
+  const std::function<bool(int)>& movable, const std::vector<std::vector<int>>& innerLoops,
+  const std::vector<std::vector<int>>& vertexRings)
 {
   const int nv = static_cast<int>(UV.rows());
   DiskHalves halves;
+  std::vector<double> coordinates;
+  for (int v = 0; v < nv; ++v)
+  {
+    if (movable(v))
+    {
+      coordinates.push_back(UV(v, axis));
+    }
+  }
   const auto middle = coordinates.begin() + static_cast<std::ptrdiff_t>(coordinates.size() / 2);
   std::nth_element(coordinates.begin(), middle, coordinates.end());
   const double median = *middle;
@@ -968,32 +975,24 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
   const SparseOrdering ordering = options.RefinementOrdering;
   const int nv = static_cast<int>(UV.rows());
   auto movable = [&](int v) { return frozen.empty() || !frozen[static_cast<std::size_t>(v)]; };
-  std::vector<double> coordinates;
-  for (int v = 0; v < nv; ++v)
-  {
-    if (movable(v))
-    {
-      coordinates.push_back(UV(v, axis));
-    }
-  }
+  const int movableVertices =
+    frozen.empty() ? nv : static_cast<int>(std::count(frozen.begin(), frozen.end(), false));
   // The face areas are counted only for a pass that could split.
-  if (!options.SplitRefinement || static_cast<int>(coordinates.size()) < SplitRefinementVertices ||
+  if (!options.SplitRefinement || movableVertices < SplitRefinementVertices ||
     static_cast<double>((SignedFaceAreas2D(UV, F).array() <= 0.0).count()) >
       SplitRefinementTangledFaces * static_cast<double>(F.rows()))
   {
     return RefineFaceAreas(F, targets, exteriorLoop, slideExteriorLoop, holes, holeTargets,
       innerLoops, maximumSteps, ordering, workspaces[0], UV, frozen);
   }
-  const DiskHalves halves =
-    SplitDiskInHalves(F, UV, axis, coordinates, movable, innerLoops, vertexRings);
-  const std::vector<bool>* frozenInHalf = halves.FrozenInHalf;
+  const DiskHalves halves = SplitDiskInHalves(F, UV, axis, movable, innerLoops, vertexRings);
   Eigen::MatrixXd halfUV[2] = { UV, UV };
   int steps[2] = { 0, 0 };
   auto refineHalf = [&](int h)
   {
     steps[h] = RefineFaceAreas(F, targets, exteriorLoop, slideExteriorLoop, holes, holeTargets,
       innerLoops, maximumSteps, ordering, workspaces[static_cast<std::size_t>(h)], halfUV[h],
-      frozenInHalf[h]);
+      halves.FrozenInHalf[h]);
   };
   RunPair(
     options.NumberOfThreads != 1 && HardwareThreads() > 1, [&]() { refineHalf(0); },
@@ -1002,7 +1001,7 @@ int RefineFaceAreasInHalves(const Eigen::MatrixXi& F, const Eigen::VectorXd& tar
   {
     for (int h = 0; h < 2; ++h)
     {
-      if (!frozenInHalf[h][static_cast<std::size_t>(v)])
+      if (!halves.FrozenInHalf[h][static_cast<std::size_t>(v)])
       {
         UV.row(v) = halfUV[h].row(v);
       }
@@ -1057,27 +1056,16 @@ int MinimizeFaceAreaEnergyInHalves(const Eigen::MatrixXi& F, const Eigen::Vector
   int steps = 0;
   for (int chunk = 0; chunk < NewtonMaximumChunks; ++chunk)
   {
-    std::vector<double> coordinates;
-    for (int v = 0; v < nv; ++v)
-    {
-      if (movable[static_cast<std::size_t>(v)])
-      {
-        coordinates.push_back(UV(v, chunk % 2));
-      }
-    }
     const DiskHalves halves = SplitDiskInHalves(
-      F, UV, chunk % 2, coordinates,
+      F, UV, chunk % 2,
       [&](int v) { return static_cast<bool>(movable[static_cast<std::size_t>(v)]); }, innerLoops,
       vertexRings);
     Eigen::MatrixXd halfUV[2] = { UV, UV };
     FaceAreaNewtonResult halfResults[2];
     auto minimizeHalf = [&](int h)
     {
-      std::vector<bool> halfMovable(halves.FrozenInHalf[h].size());
-      for (std::size_t v = 0; v < halfMovable.size(); ++v)
-      {
-        halfMovable[v] = !halves.FrozenInHalf[h][v];
-      }
+      std::vector<bool> halfMovable(halves.FrozenInHalf[h]);
+      halfMovable.flip();
       halfResults[h] =
         MinimizeFaceAreaEnergy(F, targets, halfMovable, onCircle, halfOptions, halfUV[h]);
     };
